@@ -1,0 +1,1 @@
+# benchmarks (Google Benchmark); each area adds its own file

@@ -1,0 +1,40 @@
+// Strategy: decides one player's commands from its WorldState.
+//
+// A strategy bundles everything that makes the team play (formation, the
+// on-ball planner, off-ball movement, defensive assignment, budgets). One
+// instance per session: it may keep memory across cycles of that player.
+// Decide must return within `budget.deadline`; it is not thread-safe.
+#ifndef SS2D_SERVICE_BEHAVIOR_STRATEGY_H_
+#define SS2D_SERVICE_BEHAVIOR_STRATEGY_H_
+
+#include <chrono>
+#include <string>
+
+#include "service/action/player_commands.h"
+#include "service/params/match_params.h"
+#include "service/world/world_state.h"
+
+namespace ss2d {
+
+struct DecisionBudget {
+  // Wall-clock time by which Decide must have returned.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+};
+
+// What a decision did, for profiling.
+struct DecisionStats {
+  int nodes_expanded = 0;
+  int depth_reached = 0;
+};
+
+class Strategy {
+ public:
+  virtual ~Strategy() = default;
+  virtual std::string name() const = 0;
+  virtual PlayerCommands Decide(const WorldState& world, const MatchParams& params,
+                                const DecisionBudget& budget, DecisionStats* stats) = 0;
+};
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_BEHAVIOR_STRATEGY_H_

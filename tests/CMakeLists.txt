@@ -1,0 +1,8 @@
+# Tests, one directory per area. Data copied from shared fixtures lives in
+# tests/data.
+add_subdirectory(protocol)
+add_subdirectory(physics)
+add_subdirectory(world)
+add_subdirectory(behavior)
+add_subdirectory(serving)
+add_subdirectory(e2e)
