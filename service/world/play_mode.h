@@ -21,16 +21,16 @@ enum class GameMode {
   kIndirectFreeKick,
   kCornerKick,
   kGoalKick,
-  kGoal,           // a goal was just scored (side = the scoring team)
+  kGoal,  // a goal was just scored (side = the scoring team)
   kDropBall,
-  kOffside,        // side = the offending team
+  kOffside,  // side = the offending team
   kFoulCharge,
   kFoulPush,
   kBackPass,
   kFreeKickFault,
   kCatchFault,
   kIllegalDefense,
-  kGoalieCatch,    // goalie_catch_ball_l|r (side = the goalie's team)
+  kGoalieCatch,  // goalie_catch_ball_l|r (side = the goalie's team)
   kPenaltySetup,
   kPenaltyReady,
   kPenaltyTaken,
@@ -54,13 +54,21 @@ struct PlayMode {
   bool IsOurSetPlay() const;
   bool IsTheirSetPlay() const;
   // True where a player may use `move` (before kick-off, after a goal).
-  bool AllowsMove() const {
-    return mode == GameMode::kBeforeKickOff || mode == GameMode::kGoal;
-  }
+  bool AllowsMove() const { return mode == GameMode::kBeforeKickOff || mode == GameMode::kGoal; }
+  // True in the stoppages after an offence or a goal, where the clock
+  // stands still and nobody may kick.
+  bool IsStoppage() const;
+  // True where the server accepts a kick of a kickable ball (not before
+  // kick-off, after a goal, in offence stoppages or at time over).
+  bool KickAllowed() const;
+  // True where the server accepts a goalie's catch (play_on, penalty taken).
+  bool CatchAllowed() const;
 };
 
 // `server_mode` is the server's string (e.g. "kick_in_l"); `our_side_left`
-// tells which suffix is ours. Unknown strings give GameMode::kUnknown.
+// tells which suffix is ours. The referee's goal announcement goal_l_N /
+// goal_r_N parses as kGoal. Unknown strings (including referee events such
+// as foul_l or yellow_card_r_3) give GameMode::kUnknown with kNone.
 PlayMode ParsePlayMode(std::string_view server_mode, bool our_side_left);
 
 }  // namespace ss2d
