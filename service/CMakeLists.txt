@@ -12,4 +12,4 @@ add_subdirectory(world)
 add_subdirectory(behavior)
 add_subdirectory(serving)
 
-ss2d_executable(ss2d-brain SRCS main.cc DEPS ss2d_serving)
+ss2d_executable(ss2d-brain SRCS main.cc DEPS ss2d_serving absl::flags_parse)

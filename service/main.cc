@@ -1,1 +1,84 @@
-int main() { return 0; }
+// ss2d-brain: the decision server. Serves PlayerSession on --listen until
+// SIGINT or SIGTERM, then shuts down gracefully (--shutdown_grace).
+#include <pthread.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/flags/usage.h"
+#include "absl/time/time.h"
+#include "service/serving/model_factory.h"
+#include "service/serving/server.h"
+
+ABSL_FLAG(std::string, listen, "127.0.0.1:50051", "host:port to serve on; port 0 picks a free one");
+ABSL_FLAG(int, workers, 0, "decision worker threads; 0 = one per hardware thread");
+ABSL_FLAG(int, max_sessions, 1024, "most player sessions alive at once");
+ABSL_FLAG(int, max_message_bytes, 4 * 1024 * 1024,
+          "largest accepted message; larger ones fail with RESOURCE_EXHAUSTED");
+ABSL_FLAG(std::string, port_file, "", "if set, the bound port is written to this file");
+ABSL_FLAG(absl::Duration, idle_timeout, absl::Minutes(10),
+          "sessions without a stream for this long are dropped");
+ABSL_FLAG(absl::Duration, max_decision_time, absl::Milliseconds(100),
+          "cap on a decision's budget, whatever the request's deadline_ms");
+ABSL_FLAG(absl::Duration, shutdown_grace, absl::Seconds(2),
+          "on SIGINT/SIGTERM, how long open streams get before they are cancelled");
+
+int main(int argc, char** argv) {
+  absl::SetProgramUsageMessage("ss2d-brain: the RoboCup 2D decision service (gRPC)");
+  absl::ParseCommandLine(argc, argv);
+
+  // Every thread started from here on inherits the blocked signals; one
+  // thread takes them with sigwait.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  ss2d::serving::ServerOptions options;
+  options.listen_address = absl::GetFlag(FLAGS_listen);
+  options.workers = absl::GetFlag(FLAGS_workers);
+  options.max_message_bytes = absl::GetFlag(FLAGS_max_message_bytes);
+  options.registry.max_sessions = static_cast<size_t>(std::max(1, absl::GetFlag(FLAGS_max_sessions)));
+  options.registry.idle_timeout = absl::GetFlag(FLAGS_idle_timeout);
+  options.service.timing.max_budget = absl::GetFlag(FLAGS_max_decision_time);
+
+  absl::StatusOr<std::unique_ptr<ss2d::serving::BrainServer>> server =
+      ss2d::serving::BrainServer::Start(options, ss2d::serving::DefaultSessionFactories());
+  if (!server.ok()) {
+    std::fprintf(stderr, "ss2d-brain: %s\n", server.status().ToString().c_str());
+    return 1;
+  }
+  const std::string port_file = absl::GetFlag(FLAGS_port_file);
+  if (!port_file.empty()) {
+    // Written to a temporary name, then renamed: readers never see half a file.
+    const std::string tmp = port_file + ".tmp";
+    std::ofstream(tmp) << (*server)->port() << "\n";
+    if (std::rename(tmp.c_str(), port_file.c_str()) != 0) {
+      std::fprintf(stderr, "ss2d-brain: cannot write %s: %s\n", port_file.c_str(),
+                   std::strerror(errno));
+      return 1;
+    }
+  }
+  std::printf("ss2d-brain listening on %s\n", (*server)->address().c_str());
+  std::fflush(stdout);
+
+  ss2d::serving::BrainServer* brain = server->get();
+  const absl::Duration grace = absl::GetFlag(FLAGS_shutdown_grace);
+  std::thread signal_waiter([brain, &signals, grace] {
+    int signal_number = 0;
+    sigwait(&signals, &signal_number);
+    std::fprintf(stderr, "ss2d-brain: %s, shutting down\n", strsignal(signal_number));
+    brain->Shutdown(grace);
+  });
+  brain->Wait();
+  signal_waiter.join();
+  server->reset();
+  return 0;
+}

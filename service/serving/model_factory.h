@@ -1,0 +1,30 @@
+// model_factory: the one place that picks a session's WorldModel and
+// Strategy from its Hello.
+//
+// World model: Hello.use_fullstate selects fullstate vs. perception; the
+// perception model is not written yet, so both get the fullstate model for
+// now (change MakeWorldModelFor when it lands). Strategy: Hello.strategy
+// names one; "" and unknown names get the baseline (HelloAck.strategy tells
+// the proxy which one it got). Stateless; thread-safe.
+#ifndef SS2D_SERVICE_SERVING_MODEL_FACTORY_H_
+#define SS2D_SERVICE_SERVING_MODEL_FACTORY_H_
+
+#include <memory>
+
+#include "absl/status/statusor.h"
+#include "service/behavior/strategy.h"
+#include "service/serving/session.h"
+#include "service/world/world_model.h"
+#include "ss2d/brain/v1/session.pb.h"
+
+namespace ss2d::serving {
+
+absl::StatusOr<std::unique_ptr<WorldModel>> MakeWorldModelFor(const brain::v1::Hello& hello);
+absl::StatusOr<std::unique_ptr<Strategy>> MakeStrategyFor(const brain::v1::Hello& hello);
+
+// {MakeWorldModelFor, MakeStrategyFor}.
+SessionFactories DefaultSessionFactories();
+
+}  // namespace ss2d::serving
+
+#endif  // SS2D_SERVICE_SERVING_MODEL_FACTORY_H_

@@ -1,0 +1,82 @@
+// BrainServer: the running brain, a grpc::Server with the BrainService, its
+// SessionRegistry, the decision Executor and a janitor thread that drops
+// idle sessions.
+//
+// Start() binds and serves; port() reports the bound port (useful with
+// port 0). Shutdown(grace) stops taking calls, gives open streams `grace` to
+// end, then cancels them; it is idempotent and also run by the destructor.
+// Thread-safe: Shutdown and Wait may be called from any thread (e.g. a
+// signal-handling thread calls Shutdown while main blocks in Wait).
+#ifndef SS2D_SERVICE_SERVING_SERVER_H_
+#define SS2D_SERVICE_SERVING_SERVER_H_
+
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "absl/base/thread_annotations.h"
+#include "absl/status/statusor.h"
+#include "absl/synchronization/mutex.h"
+#include "absl/synchronization/notification.h"
+#include "absl/time/time.h"
+#include "grpcpp/grpcpp.h"
+#include "service/serving/brain_service.h"
+#include "service/serving/executor.h"
+#include "service/serving/session.h"
+#include "service/serving/session_registry.h"
+
+namespace ss2d::serving {
+
+struct ServerOptions {
+  // host:port; port 0 picks a free port (see BrainServer::port()).
+  std::string listen_address = "127.0.0.1:50051";
+  // Decision worker threads; 0 = the number of hardware threads.
+  int workers = 0;
+  // Larger incoming messages fail with RESOURCE_EXHAUSTED (by gRPC).
+  int max_message_bytes = 4 * 1024 * 1024;
+  // How often the janitor drops idle sessions.
+  absl::Duration janitor_period = absl::Seconds(30);
+  SessionRegistry::Options registry;
+  BrainService::Options service;
+};
+
+class BrainServer {
+ public:
+  static absl::StatusOr<std::unique_ptr<BrainServer>> Start(ServerOptions options,
+                                                            SessionFactories factories);
+  ~BrainServer();
+
+  BrainServer(const BrainServer&) = delete;
+  BrainServer& operator=(const BrainServer&) = delete;
+
+  int port() const { return port_; }
+  // "host:port" with the bound port.
+  const std::string& address() const { return address_; }
+
+  void Shutdown(absl::Duration grace = absl::Seconds(2)) ABSL_LOCKS_EXCLUDED(shutdown_mu_);
+  // Blocks until Shutdown has completed.
+  void Wait() { shut_down_.WaitForNotification(); }
+
+  SessionRegistry& registry() { return *registry_; }
+  const BrainService& service() const { return *service_; }
+
+ private:
+  BrainServer() = default;
+
+  int port_ = 0;
+  std::string address_;
+  std::unique_ptr<SessionRegistry> registry_;
+  std::unique_ptr<Executor> executor_;
+  std::unique_ptr<BrainService> service_;
+  std::unique_ptr<grpc::Server> server_;
+  absl::Notification stop_janitor_;
+  std::thread janitor_;
+
+  absl::Mutex shutdown_mu_;
+  bool shutdown_started_ ABSL_GUARDED_BY(shutdown_mu_) = false;
+  absl::Notification shut_down_;
+};
+
+}  // namespace ss2d::serving
+
+#endif  // SS2D_SERVICE_SERVING_SERVER_H_

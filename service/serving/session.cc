@@ -1,0 +1,137 @@
+#include "service/serving/session.h"
+
+#include <algorithm>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "google/protobuf/util/message_differencer.h"
+#include "service/serving/proto_convert.h"
+
+namespace ss2d::serving {
+namespace {
+
+namespace pb = ::ss2d::brain::v1;
+using SteadyClock = std::chrono::steady_clock;
+
+int64_t Micros(SteadyClock::duration d) {
+  return std::chrono::duration_cast<std::chrono::microseconds>(d).count();
+}
+
+}  // namespace
+
+std::string SessionKey::ToString() const {
+  return absl::StrCat(match_id, "/", team_name, "/", unum);
+}
+
+SteadyClock::time_point DecisionDeadline(SteadyClock::time_point received, int deadline_ms,
+                                         const DecisionTimingOptions& options) {
+  absl::Duration budget = options.max_budget;
+  if (deadline_ms > 0) budget = std::min(budget, absl::Milliseconds(deadline_ms));
+  budget = std::max(budget - options.margin, absl::ZeroDuration());
+  return received + absl::ToChronoMicroseconds(budget);
+}
+
+Session::Session(SessionKey key, std::string id, const SessionFactories& factories, Clock clock)
+    : key_(std::move(key)), id_(std::move(id)), factories_(factories), clock_(std::move(clock)) {
+  Touch();
+}
+
+absl::StatusOr<std::unique_ptr<Session>> Session::Create(SessionKey key, std::string id,
+                                                         const pb::Hello& hello,
+                                                         const SessionFactories& factories,
+                                                         Clock clock) {
+  absl::StatusOr<std::unique_ptr<WorldModel>> world_model = factories.world_model(hello);
+  if (!world_model.ok()) return world_model.status();
+  if (absl::Status status = (*world_model)->Init(hello); !status.ok()) return status;
+  absl::StatusOr<std::unique_ptr<Strategy>> strategy = factories.strategy(hello);
+  if (!strategy.ok()) return strategy.status();
+
+  std::unique_ptr<Session> session(
+      new Session(std::move(key), std::move(id), factories, std::move(clock)));
+  absl::MutexLock lock(&session->mu_);
+  session->hello_ = hello;
+  session->world_model_ = *std::move(world_model);
+  session->strategy_ = *std::move(strategy);
+  return session;
+}
+
+absl::Status Session::Resume(const pb::Hello& hello) {
+  absl::MutexLock lock(&mu_);
+  Touch();
+  if (google::protobuf::util::MessageDifferencer::Equals(hello_, hello)) return absl::OkStatus();
+
+  std::unique_ptr<WorldModel> world_model;
+  if (hello.use_fullstate() != hello_.use_fullstate()) {
+    absl::StatusOr<std::unique_ptr<WorldModel>> made = factories_.world_model(hello);
+    if (!made.ok()) return made.status();
+    world_model = *std::move(made);
+  }
+  WorldModel& model = world_model != nullptr ? *world_model : *world_model_;
+  if (absl::Status status = model.Init(hello); !status.ok()) return status;
+
+  if (hello.strategy() != hello_.strategy()) {
+    absl::StatusOr<std::unique_ptr<Strategy>> strategy = factories_.strategy(hello);
+    if (!strategy.ok()) return strategy.status();
+    strategy_ = *std::move(strategy);
+  }
+  if (world_model != nullptr) world_model_ = std::move(world_model);
+  hello_ = hello;
+  return absl::OkStatus();
+}
+
+absl::StatusOr<pb::Decision> Session::Decide(uint64_t owner, const pb::DecisionRequest& request,
+                                             SteadyClock::time_point received,
+                                             const DecisionTimingOptions& timing) {
+  const SteadyClock::time_point started = SteadyClock::now();
+  absl::MutexLock lock(&mu_);
+  if (!IsOwner(owner)) {
+    return absl::AbortedError(absl::StrCat("session ", id_, " (", key_.ToString(),
+                                           ") was taken over by a newer stream"));
+  }
+  Touch();
+  if (request.has_previous_sent()) world_model_->OnCommandsSent(FromProto(request.previous_sent()));
+  world_model_->Update(request);
+  const SteadyClock::time_point updated = SteadyClock::now();
+
+  DecisionBudget budget;
+  budget.deadline = DecisionDeadline(received, request.deadline_ms(), timing);
+  DecisionStats stats;
+  const PlayerCommands commands =
+      strategy_->Decide(world_model_->state(), world_model_->params(), budget, &stats);
+  const SteadyClock::time_point decided = SteadyClock::now();
+
+  pb::Decision decision;
+  decision.set_sequence(request.sequence());
+  decision.set_cycle(request.cycle());
+  *decision.mutable_commands() = ToProto(commands);
+  pb::DecisionTimings* timings = decision.mutable_timings();
+  timings->set_queued_us(Micros(started - received));
+  timings->set_world_update_us(Micros(updated - started));
+  timings->set_decide_us(Micros(decided - updated));
+  timings->set_total_us(Micros(SteadyClock::now() - received));
+  decisions_.fetch_add(1);
+  return decision;
+}
+
+uint64_t Session::Attach() {
+  static std::atomic<uint64_t> next_token{1};
+  const uint64_t token = next_token.fetch_add(1);
+  owner_.store(token);
+  attached_.store(true);
+  Touch();
+  return token;
+}
+
+void Session::Detach(uint64_t owner) {
+  if (IsOwner(owner)) {
+    attached_.store(false);
+    Touch();
+  }
+}
+
+std::string Session::strategy_name() const {
+  absl::MutexLock lock(&mu_);
+  return strategy_->name();
+}
+
+}  // namespace ss2d::serving

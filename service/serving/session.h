@@ -1,0 +1,142 @@
+// Session: one player's brain state (its WorldModel and Strategy) and the
+// decision step that runs them.
+//
+// A Session outlives the streams that use it: the registry keeps it when a
+// stream closes, so a proxy that reconnects with the same Hello resumes it.
+// Exactly one stream owns a session at a time (the last one attached); a
+// decision from a stream that lost ownership is refused with ABORTED.
+//
+// Thread-safety: all methods are thread-safe. Decide and Resume serialize
+// on the session's mutex (the world model and strategy are not
+// thread-safe); last_active() and attached() never block. Attach/Detach are
+// meant to be called by SessionRegistry under its own lock.
+#ifndef SS2D_SERVICE_SERVING_SESSION_H_
+#define SS2D_SERVICE_SERVING_SESSION_H_
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "absl/base/thread_annotations.h"
+#include "absl/hash/hash.h"
+#include "absl/status/statusor.h"
+#include "absl/synchronization/mutex.h"
+#include "absl/time/time.h"
+#include "service/behavior/strategy.h"
+#include "service/world/world_model.h"
+#include "ss2d/brain/v1/session.pb.h"
+
+namespace ss2d::serving {
+
+using WorldModelFactory =
+    std::function<absl::StatusOr<std::unique_ptr<WorldModel>>(const brain::v1::Hello&)>;
+using StrategyFactory =
+    std::function<absl::StatusOr<std::unique_ptr<Strategy>>(const brain::v1::Hello&)>;
+
+// How sessions build their parts; see model_factory.h for the defaults.
+struct SessionFactories {
+  WorldModelFactory world_model;
+  StrategyFactory strategy;
+};
+
+// Sessions are keyed by (match_id, team_name, unum).
+struct SessionKey {
+  std::string match_id;
+  std::string team_name;
+  int unum = 0;
+
+  static SessionKey Of(const brain::v1::Hello& hello) {
+    return {hello.match_id(), hello.team_name(), hello.unum()};
+  }
+  std::string ToString() const;
+
+  friend bool operator==(const SessionKey& a, const SessionKey& b) {
+    return a.unum == b.unum && a.team_name == b.team_name && a.match_id == b.match_id;
+  }
+  template <typename H>
+  friend H AbslHashValue(H h, const SessionKey& key) {
+    return H::combine(std::move(h), key.match_id, key.team_name, key.unum);
+  }
+};
+
+struct DecisionTimingOptions {
+  // The most a strategy may take, whatever the request's deadline_ms.
+  absl::Duration max_budget = absl::Milliseconds(100);
+  // Kept back from the proxy's deadline for the answer's way back.
+  absl::Duration margin = absl::Milliseconds(5);
+};
+
+// The strategy's deadline: received + min(deadline_ms, max_budget) - margin
+// (deadline_ms <= 0 means "not given": max_budget).
+std::chrono::steady_clock::time_point DecisionDeadline(
+    std::chrono::steady_clock::time_point received, int deadline_ms,
+    const DecisionTimingOptions& options);
+
+class Session {
+ public:
+  using Clock = std::function<absl::Time()>;
+
+  // Builds the world model and the strategy for `hello` and initializes the
+  // model. Errors come from the factories or WorldModel::Init.
+  static absl::StatusOr<std::unique_ptr<Session>> Create(SessionKey key, std::string id,
+                                                         const brain::v1::Hello& hello,
+                                                         const SessionFactories& factories,
+                                                         Clock clock);
+
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // A resuming stream's hello. When it differs from the session's hello, the
+  // session re-initializes: a new world model if the hello selects another
+  // kind (use_fullstate), WorldModel::Init otherwise; a new strategy if the
+  // strategy name changed. Unchanged: world model and strategy kept.
+  absl::Status Resume(const brain::v1::Hello& hello) ABSL_LOCKS_EXCLUDED(mu_);
+
+  // One decision: previous_sent -> OnCommandsSent, Update, Decide. `owner`
+  // is the token from Attach; `received` when the request arrived.
+  absl::StatusOr<brain::v1::Decision> Decide(uint64_t owner,
+                                             const brain::v1::DecisionRequest& request,
+                                             std::chrono::steady_clock::time_point received,
+                                             const DecisionTimingOptions& timing)
+      ABSL_LOCKS_EXCLUDED(mu_);
+
+  // Ownership by streams (called by the registry under its lock). Attach
+  // makes the caller the owner and returns its token; Detach(token) clears
+  // `attached` if the token still owns the session.
+  uint64_t Attach();
+  void Detach(uint64_t owner);
+  bool IsOwner(uint64_t owner) const { return owner_.load() == owner; }
+
+  const SessionKey& key() const { return key_; }
+  const std::string& id() const { return id_; }
+  std::string strategy_name() const ABSL_LOCKS_EXCLUDED(mu_);
+  bool attached() const { return attached_.load(); }
+  absl::Time last_active() const { return absl::FromUnixNanos(last_active_ns_.load()); }
+  uint64_t decisions() const { return decisions_.load(); }
+
+ private:
+  Session(SessionKey key, std::string id, const SessionFactories& factories, Clock clock);
+  void Touch() { last_active_ns_.store(absl::ToUnixNanos(clock_())); }
+
+  const SessionKey key_;
+  const std::string id_;
+  const SessionFactories factories_;
+  const Clock clock_;
+
+  std::atomic<uint64_t> owner_{0};
+  std::atomic<bool> attached_{false};
+  std::atomic<int64_t> last_active_ns_{0};
+  std::atomic<uint64_t> decisions_{0};
+
+  mutable absl::Mutex mu_;
+  brain::v1::Hello hello_ ABSL_GUARDED_BY(mu_);
+  std::unique_ptr<WorldModel> world_model_ ABSL_GUARDED_BY(mu_);
+  std::unique_ptr<Strategy> strategy_ ABSL_GUARDED_BY(mu_);
+};
+
+}  // namespace ss2d::serving
+
+#endif  // SS2D_SERVICE_SERVING_SESSION_H_
