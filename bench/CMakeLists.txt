@@ -1,1 +1,6 @@
 # benchmarks (Google Benchmark); each area adds its own file
+
+# physics: intercept table for 22 players, kick planner
+add_executable(ss2d_bench_physics physics_bench.cc)
+target_compile_options(ss2d_bench_physics PRIVATE ${SS2D_WARNINGS})
+target_link_libraries(ss2d_bench_physics PRIVATE benchmark::benchmark ss2d_physics)

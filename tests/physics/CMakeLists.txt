@@ -1,1 +1,14 @@
-# tests/physics
+# tests/physics: formula tests on hand-computed cases, property tests, and
+# replay tests against a real rcssserver 19 recording (tests/data).
+ss2d_test(physics_test
+  SRCS
+    ball_model_test.cc
+    player_model_test.cc
+    kick_model_test.cc
+    kick_planner_test.cc
+    tackle_and_catch_test.cc
+    collision_test.cc
+    intercept_table_test.cc
+    replay_test.cc
+  DEPS ss2d_physics
+  LABELS physics)
