@@ -56,19 +56,18 @@ bool BaselineStrategy::OurKickOff(const WorldState& w, const ServerParam& sp) co
 }
 
 bool BaselineStrategy::CooldownActive(const WorldState& w) {
-  if (w.cycle - last_set_play_kick_cycle_ > options_.set_play_cooldown_cycles ||
-      w.cycle < last_set_play_kick_cycle_) {
-    return false;
-  }
-  if (!w.play_mode.IsPlayOn()) return w.play_mode.IsOurSetPlay();
-  // Another player touched the ball: the set play is over.
+  if (last_set_play_kick_cycle_ < 0) return false;
+  const bool same_play = w.play_mode.IsPlayOn() || w.play_mode == set_play_mode_;
+  const bool expired = w.cycle - last_set_play_kick_cycle_ > options_.set_play_cooldown_cycles ||
+                       w.cycle < last_set_play_kick_cycle_;
+  bool touched = false;
   for (const auto* group : {&w.teammates, &w.opponents}) {
-    for (const PlayerState& p : *group) {
-      if (p.kicking || p.tackling) {
-        last_set_play_kick_cycle_ = -1000;
-        return false;
-      }
-    }
+    for (const PlayerState& p : *group) touched = touched || p.kicking || p.tackling;
+  }
+  if (!same_play || expired || (w.play_mode.IsPlayOn() && touched)) {
+    // Another player touched the ball or play restarted: the set play is over.
+    last_set_play_kick_cycle_ = -1;
+    return false;
   }
   return true;
 }
@@ -126,7 +125,10 @@ BodyCmd BaselineStrategy::KickBody(const WorldState& w, const MatchParams& mp) {
     } else {
       kick = KickTo(self, type, sp, w.ball, goal, sp.ball_speed_max);
     }
-    if (kick) last_set_play_kick_cycle_ = w.cycle;
+    if (kick) {
+      last_set_play_kick_cycle_ = w.cycle;
+      set_play_mode_ = w.play_mode;
+    }
   } else if (self.pos.Dist(goal) < options_.shoot_dist) {
     // Shoot at the post farther from their goalie.
     double goalie_y = 0.0;
@@ -218,8 +220,10 @@ BodyCmd BaselineStrategy::GoalieBody(const WorldState& w, const MatchParams& mp)
   const bool ball_in_area = InOurPenaltyArea(w.ball.pos, sp);
 
   // Catch.
-  if (mode.CatchAllowed() && ball_in_area &&
-      dist <= type.max_catchable_dist * options_.catch_dist_share &&
+  const double delta = sp.catchable_area_l * (type.catchable_area_l_stretch - 1.0);
+  const double l_min = sp.catchable_area_l - delta;
+  const double catch_dist = l_min + 2.0 * delta * (1.0 - options_.min_catch_probability);
+  if (mode.CatchAllowed() && ball_in_area && dist <= catch_dist &&
       w.cycle - last_catch_cycle_ >= sp.catch_ban_cycle) {
     const double dir = AngleDiff(rel.Angle(), self.body);
     if (dir >= sp.min_catch_angle && dir <= sp.max_catch_angle) {

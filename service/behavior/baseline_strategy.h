@@ -55,9 +55,10 @@ struct BaselineOptions {
   double pass_min_dist = 4.0;
   double pass_max_dist = 30.0;
   double pass_end_speed = 0.8;
-  // After taking a set play, keep off the ball for up to this many cycles
-  // (or until another player touches it).
-  int set_play_cooldown_cycles = 30;
+  // After taking a set play, keep off the ball (the server calls a
+  // free_kick_fault on a second touch) until another player touches it or
+  // play restarts, for at most this many cycles.
+  int set_play_cooldown_cycles = 100;
 
   // Intercept estimate: look ahead at most this many cycles; add this many
   // cycles when the body must turn more than `turn_angle` first.
@@ -66,12 +67,13 @@ struct BaselineOptions {
   double intercept_turn_angle = 30.0;
 
   // Goalie: guard spot this far from the goal centre toward the ball; a
-  // long clearance toward (clear_x, +-clear_y); catch only within this
-  // share of the type's longest catchable distance.
+  // long clearance toward (clear_x, +-clear_y); catch (aimed straight at
+  // the ball) only where the success probability is at least this. It is 1
+  // within l_min = l*(2 - stretch) and falls to 0 at l_max = l*stretch.
   double goalie_guard_dist = 3.0;
   double goalie_clear_x = 10.0;
   double goalie_clear_y = 20.0;
-  double catch_dist_share = 0.95;
+  double min_catch_probability = 0.5;
 
   // Their set play: stay this far from the ball.
   double set_play_clear_dist = 9.65;
@@ -107,7 +109,9 @@ class BaselineStrategy : public Strategy {
   BaselineOptions options_;
   Formation formation_;
   int last_catch_cycle_ = -1000;
-  int last_set_play_kick_cycle_ = -1000;
+  // The cycle and mode of our last set-play kick (-1: none pending).
+  int last_set_play_kick_cycle_ = -1;
+  PlayMode set_play_mode_;
 };
 
 std::unique_ptr<Strategy> MakeBaselineStrategy();
