@@ -1,0 +1,21 @@
+# service/world/perception: the world model from perception (see, hear,
+# sense_body), the default for a real match.
+#   landmarks               flags, goals and lines with global coordinates
+#   self_localizer          position and face from one see
+#   self_model              own state: sense_body, dead reckoning
+#   ball_tracker            ball from (b), say messages and prediction
+#   player_tracker          teammates/opponents tracks and matching
+#   say_codec               our compact say messages (<= 10 chars)
+#   perception_world_model  the WorldModel combining them
+#   world_trace             JSON-lines trace of the estimate (and truth)
+ss2d_library(ss2d_perception
+  SRCS
+    landmarks.cc
+    self_localizer.cc
+    self_model.cc
+    ball_tracker.cc
+    player_tracker.cc
+    say_codec.cc
+    perception_world_model.cc
+    world_trace.cc
+  DEPS ss2d_world ss2d_params ss2d_geom ss2d_proto absl::status absl::statusor absl::strings)

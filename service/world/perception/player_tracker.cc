@@ -1,0 +1,190 @@
+#include "service/world/perception/player_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "service/geom/angle.h"
+
+namespace ss2d {
+namespace {
+
+constexpr size_t kCapacity = 32;
+
+std::string_view Unquote(std::string_view s) {
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') return s.substr(1, s.size() - 2);
+  return s;
+}
+
+}  // namespace
+
+void PlayerTracker::Reset(std::string_view our_team, int our_unum) {
+  our_team_ = std::string(our_team);
+  our_unum_ = our_unum;
+  for (int t = 0; t < 2; ++t) {
+    tracks_[t].clear();
+    tracks_[t].reserve(kCapacity);
+    matched_[t].clear();
+    matched_[t].reserve(kCapacity);
+  }
+}
+
+void PlayerTracker::Predict(const ServerParam& sp, bool moving) {
+  for (auto& team : tracks_) {
+    for (PlayerState& p : team) {
+      if (moving) {
+        p.pos += p.vel;
+        p.vel *= sp.player_decay;
+      } else {
+        p.vel = Vector2D();
+      }
+      if (p.pos_count < 1000) ++p.pos_count;
+      if (p.vel_count < 1000) ++p.vel_count;
+      if (p.body_count < 1000) ++p.body_count;
+    }
+  }
+}
+
+int PlayerTracker::Nearest(int team, const Vector2D& pos, double dist, bool only_anonymous) const {
+  int best = -1;
+  double best_d = 0.0;
+  const auto& tracks = tracks_[team];
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    if (matched_[team][i]) continue;
+    const PlayerState& t = tracks[i];
+    if (only_anonymous && t.unum != 0) continue;
+    const double gate = options_.gate_base +
+                        options_.gate_per_count * std::min(t.pos_count, options_.gate_count_cap) +
+                        options_.gate_dist_rate * dist;
+    const double d = t.pos.Dist(pos);
+    if (d > gate) continue;
+    if (best < 0 || d < best_d) {
+      best = static_cast<int>(i);
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+void PlayerTracker::Apply(PlayerState& track, const brain::v1::SeenPlayer& p, const Vector2D& pos,
+                          double face, const Vector2D& self_vel, bool ours) {
+  const double abs_dir = face + p.direction();
+  track.ours = ours;
+  track.pos = pos;
+  track.pos_count = 0;
+  if (p.unum() > 0) track.unum = p.unum();
+  if (p.goalie()) track.goalie = true;
+  if (p.has_dist_change() && p.has_dir_change()) {
+    const Vector2D e = Vector2D::Polar(1.0, abs_dir);
+    const Vector2D e_perp(-e.y, e.x);
+    track.vel = self_vel + e * p.dist_change() + e_perp * (DegToRad(p.dir_change()) * p.distance());
+    track.vel_count = 0;
+  }
+  if (p.has_body_direction()) {
+    track.body = NormalizeAngle(face + p.body_direction());
+    track.body_count = 0;
+    if (p.has_head_direction()) track.neck = AngleDiff(p.head_direction(), p.body_direction());
+  }
+  track.tackling = p.tackling();
+  track.kicking = p.kicking();
+}
+
+void PlayerTracker::OnSee(const brain::v1::See& see, const Vector2D& self_pos, double face,
+                          const Vector2D& self_vel, double view_angle, const ServerParam& sp) {
+  for (int t = 0; t < 2; ++t) matched_[t].assign(tracks_[t].size(), 0);
+
+  auto team_of = [&](const brain::v1::SeenPlayer& p) -> int {
+    if (p.team().empty()) return -1;
+    return Unquote(p.team()) == our_team_ ? 0 : 1;
+  };
+  auto add = [&](int team, const brain::v1::SeenPlayer& p, const Vector2D& pos) {
+    PlayerState s;
+    Apply(s, p, pos, face, self_vel, team == 0);
+    tracks_[team].push_back(s);
+    matched_[team].push_back(1);
+  };
+
+  // Pass 1: named players.
+  for (const brain::v1::SeenPlayer& p : see.players()) {
+    const int team = team_of(p);
+    if (team < 0 || p.unum() <= 0) continue;
+    if (team == 0 && p.unum() == our_unum_) continue;
+    const Vector2D pos = self_pos + Vector2D::Polar(p.distance(), face + p.direction());
+    int idx = -1;
+    for (size_t i = 0; i < tracks_[team].size(); ++i) {
+      if (tracks_[team][i].unum == p.unum()) idx = static_cast<int>(i);
+    }
+    if (idx < 0) idx = Nearest(team, pos, p.distance(), /*only_anonymous=*/true);
+    if (idx < 0) {
+      add(team, p, pos);
+    } else {
+      Apply(tracks_[team][static_cast<size_t>(idx)], p, pos, face, self_vel, team == 0);
+      matched_[team][static_cast<size_t>(idx)] = 1;
+    }
+  }
+  // Pass 2: unnamed players of a known team; pass 3: unknown team.
+  for (int pass = 2; pass <= 3; ++pass) {
+    for (const brain::v1::SeenPlayer& p : see.players()) {
+      const int team = team_of(p);
+      if (p.unum() > 0 && team >= 0) continue;
+      if ((pass == 2) != (team >= 0)) continue;
+      const Vector2D pos = self_pos + Vector2D::Polar(p.distance(), face + p.direction());
+      if (pass == 2) {
+        const int idx = Nearest(team, pos, p.distance(), false);
+        if (idx < 0) {
+          add(team, p, pos);
+        } else {
+          Apply(tracks_[team][static_cast<size_t>(idx)], p, pos, face, self_vel, team == 0);
+          matched_[team][static_cast<size_t>(idx)] = 1;
+        }
+      } else {
+        const int i0 = Nearest(0, pos, p.distance(), false);
+        const int i1 = Nearest(1, pos, p.distance(), false);
+        int team_best = -1, idx = -1;
+        if (i0 >= 0) {
+          team_best = 0;
+          idx = i0;
+        }
+        if (i1 >= 0 && (idx < 0 || tracks_[1][static_cast<size_t>(i1)].pos.Dist(pos) <
+                                       tracks_[0][static_cast<size_t>(i0)].pos.Dist(pos))) {
+          team_best = 1;
+          idx = i1;
+        }
+        if (idx < 0) continue;
+        PlayerState& tr = tracks_[team_best][static_cast<size_t>(idx)];
+        tr.pos = pos;
+        tr.pos_count = 0;
+        matched_[team_best][static_cast<size_t>(idx)] = 1;
+      }
+    }
+  }
+
+  // Drop stale tracks and tracks the see should have shown.
+  const double half_view = view_angle * 0.5;
+  for (int t = 0; t < 2; ++t) {
+    auto& tracks = tracks_[t];
+    size_t out = 0;
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      const PlayerState& tr = tracks[i];
+      bool keep = true;
+      if (!matched_[t][i]) {
+        const int max_count = tr.unum > 0 ? options_.max_count_named : options_.max_count_anonymous;
+        const double uncertainty =
+            options_.gate_per_count * std::min(tr.pos_count, options_.gate_count_cap) * 0.5;
+        const Vector2D rel = tr.pos - self_pos;
+        const double dist = rel.Length();
+        if (tr.pos_count > max_count) {
+          keep = false;
+        } else if (dist + uncertainty < sp.visible_distance - 0.5) {
+          keep = false;  // within visible_distance everyone is reported
+        } else if (dist < options_.cone_drop_max_dist && dist > uncertainty) {
+          const double margin = options_.view_margin_deg + RadToDeg(std::atan2(uncertainty, dist));
+          if (std::fabs(AngleDiff(rel.Angle(), face)) < half_view - margin) keep = false;
+        }
+      }
+      if (keep) tracks[out++] = tr;
+    }
+    tracks.resize(out);
+  }
+}
+
+}  // namespace ss2d

@@ -1,0 +1,89 @@
+// PlayerTracker: teammates and opponents (our frame) from `(p ...)`
+// observations, with tracks that persist between sees.
+//
+// Matching, per see:
+//  1. An observation with a uniform number updates the track with that
+//     number (or adopts the nearest anonymous track of its team within the
+//     gate, or starts a new named track).
+//  2. An observation without a number updates the nearest not-yet-updated
+//     track of its team within the gate
+//        gate = gate_base + gate_per_count * min(pos_count, gate_count_cap)
+//               + gate_dist_rate * dist,
+//     else starts an anonymous track (unum 0).
+//  3. An observation without a team updates the nearest track of either
+//     team within the gate, else is ignored (v18 always names the team).
+// Tracks are predicted with the player decay each step, and dropped when
+// stale (pos_count over max_count_*) or when the see covered their predicted
+// position (inside the view cone with a margin for their uncertainty, or
+// within visible_distance) and nobody matched them.
+//
+// Our team is the hello's team name; a seen name may be quoted.
+// Thread-safety: none; one instance per player session. After Reset the
+// track vectors have reserved capacity, so updates do not allocate.
+#ifndef SS2D_SERVICE_WORLD_PERCEPTION_PLAYER_TRACKER_H_
+#define SS2D_SERVICE_WORLD_PERCEPTION_PLAYER_TRACKER_H_
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "service/params/server_param.h"
+#include "service/world/world_state.h"
+#include "ss2d/brain/v1/sensors.pb.h"
+
+namespace ss2d {
+
+class PlayerTracker {
+ public:
+  struct Options {
+    // Gate of an unnamed match (metres): base, growth per cycle unseen
+    // (player_speed_max = 1.05 m/cycle), its cap, and the see's distance
+    // quantization (~ +-5% for players, q = 0.1 in log space).
+    double gate_base = 1.5;
+    double gate_per_count = 1.05;
+    int gate_count_cap = 10;
+    double gate_dist_rate = 0.1;
+    // Tracks unseen for longer are dropped.
+    int max_count_named = 50;
+    int max_count_anonymous = 20;
+    // Angular margin (degrees) inside the view cone before an unseen track
+    // counts as "looked at and not there".
+    double view_margin_deg = 4.0;
+    // Only tracks predicted nearer than this are dropped by the cone test.
+    double cone_drop_max_dist = 60.0;
+  };
+
+  PlayerTracker() : PlayerTracker(Options{}) {}
+  explicit PlayerTracker(const Options& options) : options_(options) {}
+
+  // `our_team`: the hello's team name; `our_unum`: self (never tracked).
+  void Reset(std::string_view our_team, int our_unum);
+
+  // One simulation step without observation.
+  void Predict(const ServerParam& sp, bool moving);
+
+  // `self_pos`, `face`, `self_vel` in our frame; `view_angle` the full view
+  // cone width in degrees (60 / 120 / 180).
+  void OnSee(const brain::v1::See& see, const Vector2D& self_pos, double face,
+             const Vector2D& self_vel, double view_angle, const ServerParam& sp);
+
+  const std::vector<PlayerState>& teammates() const { return tracks_[0]; }
+  const std::vector<PlayerState>& opponents() const { return tracks_[1]; }
+
+ private:
+  // Index of the best unmatched track of `team` for `pos`, or -1.
+  int Nearest(int team, const Vector2D& pos, double dist, bool only_anonymous) const;
+  void Apply(PlayerState& track, const brain::v1::SeenPlayer& p, const Vector2D& pos, double face,
+             const Vector2D& self_vel, bool ours);
+
+  Options options_;
+  std::string our_team_;
+  int our_unum_ = 0;
+  // [0] teammates, [1] opponents; matched_ parallels them.
+  std::vector<PlayerState> tracks_[2];
+  std::vector<char> matched_[2];
+};
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_WORLD_PERCEPTION_PLAYER_TRACKER_H_

@@ -1,0 +1,56 @@
+// SayCodec: our team's compact `say` messages, within rcssserver's limits
+// (say_msg_size = 10 characters from [0-9A-Za-z().+-*/?<>_ ], rcssserver
+// src/player_command_tok.lpp). We use the 71 characters without space and
+// parentheses (safe quoted or not) as base-71 digits; the first character
+// names the message kind.
+//
+//   'b' + 7 digits  (8 chars): ball position (0.1 m steps over
+//                   [-57.5, 57.5] x [-39, 39]) and velocity (0.01 m/cycle
+//                   steps over [-3, 3]^2).
+//   'p' + 9 digits (10 chars): ball position (0.2 m), velocity (0.02), a pass
+//                   receiver (unum 1..11) and target point (1 m steps).
+// Values are in OUR frame (sender and listeners share it). Out-of-range
+// values are clamped. Maximum errors: half a step (see kBallPosStep, ...).
+//
+// Thread-safety: pure functions.
+#ifndef SS2D_SERVICE_WORLD_PERCEPTION_SAY_CODEC_H_
+#define SS2D_SERVICE_WORLD_PERCEPTION_SAY_CODEC_H_
+
+#include <string>
+#include <string_view>
+
+#include "absl/status/statusor.h"
+#include "service/geom/vector2d.h"
+
+namespace ss2d {
+
+inline constexpr double kSayBallPosStep = 0.1;
+inline constexpr double kSayBallVelStep = 0.01;
+inline constexpr double kSayPassBallPosStep = 0.2;
+inline constexpr double kSayPassBallVelStep = 0.02;
+inline constexpr double kSayPassTargetStep = 1.0;
+
+struct SayMessage {
+  enum class Kind { kBall, kPass };
+  Kind kind = Kind::kBall;
+  Vector2D ball_pos;
+  Vector2D ball_vel;
+  // kPass only.
+  int receiver = 0;
+  Vector2D target;
+};
+
+// Encodes `msg` (kBall or kPass); the result is at most 10 characters.
+std::string EncodeSay(const SayMessage& msg);
+
+// Decodes a message produced by EncodeSay. Quotes around it are accepted.
+// InvalidArgument for anything else (e.g. another team's messages).
+absl::StatusOr<SayMessage> DecodeSay(std::string_view text);
+
+// True when every character of `text` is allowed in a say message and it
+// is not longer than 10 characters.
+bool IsValidSayText(std::string_view text);
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_WORLD_PERCEPTION_SAY_CODEC_H_

@@ -1,0 +1,97 @@
+// Replays a recorded rcssserver 19 transcript (one player, fullstate on) and
+// compares the perception estimate with the fullstate ground truth of the
+// same cycle.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "client-agent/protocol/server_message_parser.h"
+#include "service/world/perception/perception_world_model.h"
+#include "service/world/perception/world_trace.h"
+
+namespace ss2d {
+namespace {
+
+std::vector<brain::v1::ServerMessage> LoadTranscript(const std::string& path) {
+  std::vector<brain::v1::ServerMessage> out;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    absl::StatusOr<brain::v1::ServerMessage> m = agent::ParseServerMessage(line);
+    if (m.ok()) out.push_back(*std::move(m));
+  }
+  return out;
+}
+
+TEST(ReplayTest, EstimateTracksFullstateTruth) {
+  const std::vector<brain::v1::ServerMessage> msgs =
+      LoadTranscript(std::string(SS2D_TEST_DATA_DIR) + "/player_v18_fullstate.txt");
+  ASSERT_GT(msgs.size(), 50u);
+
+  brain::v1::Hello hello;
+  hello.set_team_name("TestTeam");
+  hello.set_protocol_version(18);
+  size_t i = 0;
+  for (; i < msgs.size(); ++i) {
+    const brain::v1::ServerMessage& m = msgs[i];
+    if (m.has_init()) {
+      *hello.mutable_init()->mutable_init() = m.init();
+      hello.set_side(m.init().side());
+      hello.set_unum(m.init().unum());
+    } else if (m.has_server_param()) {
+      *hello.mutable_init()->mutable_server_param() = m.server_param();
+    } else if (m.has_player_param()) {
+      *hello.mutable_init()->mutable_player_param() = m.player_param();
+    } else if (m.has_player_type()) {
+      *hello.mutable_init()->add_player_types() = m.player_type();
+    } else if (m.has_sense_body()) {
+      break;
+    }
+  }
+  ASSERT_EQ(hello.unum(), 1);
+  PerceptionWorldModel wm;
+  ASSERT_TRUE(wm.Init(hello).ok());
+
+  std::vector<double> self_err, ball_err;
+  int sees = 0, sees_with_ball = 0;
+  std::string trace;
+  for (; i < msgs.size(); ++i) {
+    wm.Apply(msgs[i]);
+    if (!msgs[i].has_see()) continue;
+    wm.Finish();
+    ++sees;
+    const WorldState* truth = wm.ground_truth();
+    ASSERT_NE(truth, nullptr);
+    const WorldState& est = wm.state();
+    ASSERT_TRUE(est.self.localized);
+    ASSERT_EQ(truth->cycle, est.cycle);
+    self_err.push_back(est.self.pos.Dist(truth->self.pos));
+    EXPECT_LT(std::fabs(AngleDiff(est.self.body, truth->self.body)), 2.0) << "cycle " << est.cycle;
+    if (msgs[i].see().ball_seen()) {
+      ++sees_with_ball;
+      const double d = truth->ball.pos.Dist(truth->self.pos);
+      const double e = est.ball.pos.Dist(truth->ball.pos);
+      ball_err.push_back(e);
+      EXPECT_LT(e, 0.07 * d + 0.6) << "cycle " << est.cycle << " ball dist " << d;
+    }
+    WorldTraceWriter::Format(est, truth, &trace);
+  }
+  ASSERT_GT(sees, 10);
+  ASSERT_GT(sees_with_ball, 5);
+  const double self_max = *std::max_element(self_err.begin(), self_err.end());
+  double self_mean = 0.0;
+  for (double e : self_err) self_mean += e / static_cast<double>(self_err.size());
+  const double ball_max = *std::max_element(ball_err.begin(), ball_err.end());
+  std::printf("replay: %d sees; self err mean %.3f max %.3f m; ball err max %.3f m\n", sees,
+              self_mean, self_max, ball_max);
+  EXPECT_LT(self_max, 0.6);
+  EXPECT_LT(self_mean, 0.3);
+  EXPECT_NE(trace.find("\"truth\":{"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ss2d

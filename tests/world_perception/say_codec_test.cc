@@ -1,0 +1,81 @@
+#include "service/world/perception/say_codec.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace ss2d {
+namespace {
+
+TEST(SayCodecTest, BallRoundTripWithinHalfAStep) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(-57.5, 57.5), uy(-39, 39), uv(-3, 3);
+  for (int i = 0; i < 20000; ++i) {
+    SayMessage m;
+    m.ball_pos = {ux(rng), uy(rng)};
+    m.ball_vel = {uv(rng), uv(rng)};
+    const std::string s = EncodeSay(m);
+    ASSERT_TRUE(IsValidSayText(s)) << s;
+    ASSERT_EQ(s.size(), 8u);
+    absl::StatusOr<SayMessage> d = DecodeSay(s);
+    ASSERT_TRUE(d.ok()) << s;
+    EXPECT_EQ(d->kind, SayMessage::Kind::kBall);
+    EXPECT_LE(std::fabs(d->ball_pos.x - m.ball_pos.x), kSayBallPosStep / 2 + 1e-9);
+    EXPECT_LE(std::fabs(d->ball_pos.y - m.ball_pos.y), kSayBallPosStep / 2 + 1e-9);
+    EXPECT_LE(std::fabs(d->ball_vel.x - m.ball_vel.x), kSayBallVelStep / 2 + 1e-9);
+    EXPECT_LE(std::fabs(d->ball_vel.y - m.ball_vel.y), kSayBallVelStep / 2 + 1e-9);
+  }
+}
+
+TEST(SayCodecTest, PassRoundTripWithinHalfAStep) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> ux(-57.5, 57.5), uy(-39, 39), uv(-3, 3);
+  std::uniform_int_distribution<int> uu(1, 11);
+  for (int i = 0; i < 20000; ++i) {
+    SayMessage m;
+    m.kind = SayMessage::Kind::kPass;
+    m.ball_pos = {ux(rng), uy(rng)};
+    m.ball_vel = {uv(rng), uv(rng)};
+    m.receiver = uu(rng);
+    m.target = {ux(rng), uy(rng)};
+    const std::string s = EncodeSay(m);
+    ASSERT_TRUE(IsValidSayText(s)) << s;
+    ASSERT_EQ(s.size(), 10u);
+    absl::StatusOr<SayMessage> d = DecodeSay("\"" + s + "\"");
+    ASSERT_TRUE(d.ok()) << s;
+    EXPECT_EQ(d->kind, SayMessage::Kind::kPass);
+    EXPECT_EQ(d->receiver, m.receiver);
+    EXPECT_LE(std::fabs(d->ball_pos.x - m.ball_pos.x), kSayPassBallPosStep / 2 + 1e-9);
+    EXPECT_LE(std::fabs(d->ball_pos.y - m.ball_pos.y), kSayPassBallPosStep / 2 + 1e-9);
+    EXPECT_LE(std::fabs(d->ball_vel.x - m.ball_vel.x), kSayPassBallVelStep / 2 + 1e-9);
+    EXPECT_LE(std::fabs(d->ball_vel.y - m.ball_vel.y), kSayPassBallVelStep / 2 + 1e-9);
+    EXPECT_LE(std::fabs(d->target.x - m.target.x), kSayPassTargetStep / 2 + 1e-9);
+    EXPECT_LE(std::fabs(d->target.y - m.target.y), kSayPassTargetStep / 2 + 1e-9);
+  }
+}
+
+TEST(SayCodecTest, ExtremesAndClamping) {
+  SayMessage m;
+  m.ball_pos = {100, -100};
+  m.ball_vel = {-9, 9};
+  absl::StatusOr<SayMessage> d = DecodeSay(EncodeSay(m));
+  ASSERT_TRUE(d.ok());
+  EXPECT_DOUBLE_EQ(d->ball_pos.x, 57.5);
+  EXPECT_DOUBLE_EQ(d->ball_pos.y, -39.0);
+  EXPECT_NEAR(d->ball_vel.x, -3.0, 1e-9);
+  EXPECT_NEAR(d->ball_vel.y, 3.0, 1e-9);
+}
+
+TEST(SayCodecTest, RejectsForeignMessages) {
+  EXPECT_FALSE(DecodeSay("").ok());
+  EXPECT_FALSE(DecodeSay("hello").ok());
+  EXPECT_FALSE(DecodeSay("b123456").ok());     // too short
+  EXPECT_FALSE(DecodeSay("b123 4567").ok());   // bad digit
+  EXPECT_FALSE(DecodeSay("b_________").ok());  // wrong length
+  EXPECT_FALSE(DecodeSay("b________").ok());   // out of range
+  EXPECT_FALSE(IsValidSayText("abc\"def"));
+  EXPECT_FALSE(IsValidSayText("12345678901"));
+}
+
+}  // namespace
+}  // namespace ss2d

@@ -1,0 +1,337 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include "service/world/perception/ball_tracker.h"
+#include "service/world/perception/perception_world_model.h"
+#include "service/world/perception/player_tracker.h"
+#include "service/world/perception/say_codec.h"
+#include "service/world/perception/self_localizer.h"
+#include "service/world/perception/world_trace.h"
+#include "tests/world_perception/see_synth.h"
+
+namespace ss2d {
+namespace {
+
+using testing::Mover;
+using testing::Pose;
+using testing::SeeSynth;
+
+double Percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(p * static_cast<double>(v.size() - 1))];
+}
+
+TEST(BallTrackerTest, PositionAndVelocityFromRandomSees) {
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> ux(-50, 50), uy(-32, 32), ua(-180, 180), ur(0.5, 35),
+      uv(-2.5, 2.5), usv(-0.6, 0.6);
+  SeeSynth synth;
+  SelfLocalizer loc;
+  ServerParam sp;
+  std::vector<double> pos_rel_err, vel_err;
+  double worst_bound_ratio = 0.0, worst_vel_ratio = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    Pose p;
+    p.pos = {ux(rng), uy(rng)};
+    p.body = ua(rng);
+    p.vel = {usv(rng), usv(rng)};
+    Mover ball;
+    const double d = ur(rng);
+    ball.pos =
+        p.pos + Vector2D::Polar(d, p.face() + std::uniform_real_distribution<double>(-55, 55)(rng));
+    ball.vel = {uv(rng), uv(rng)};
+    brain::v1::See see = synth.Make(p);
+    ASSERT_TRUE(synth.AddBall(p, ball, &see));
+    absl::StatusOr<SelfPose> pose = loc.Localize(see);
+    ASSERT_TRUE(pose.ok());
+    BallTracker bt;
+    // The self velocity comes from sense_body (0.01 rounding, truncated dir).
+    bt.OnSee(see.ball(), pose->pos, pose->face, p.vel, sp);
+    const double err = bt.state().pos.Dist(ball.pos);
+    pos_rel_err.push_back(err / d);
+    // Quantization bound: 5% in log space for the ball (q = 0.1), 0.05 m
+    // rounding, 0.5 deg direction, plus the self error (~0.5 m).
+    worst_bound_ratio = std::max(worst_bound_ratio, err / (0.052 * d + 0.009 * d + 0.6));
+    if (d < 20.0) {
+      const double ve = bt.state().vel.Dist(ball.vel);
+      vel_err.push_back(ve);
+      // DistChg = noisy_dist * Quantize(v_r / d, 0.02): +-0.01 d, plus the
+      // distance error (5% + 0.05 m rounding) scaling v_rel; DirChg: 0.1 deg
+      // steps (~0.001 d);
+      // plus the face error rotating the whole relative velocity.
+      const double v_rel = (ball.vel - p.vel).Length();
+      const double ratio = ve / (0.012 * d + (0.06 + 0.05 / d) * v_rel + 0.05);
+      if (ratio > 1.0 && std::getenv("SS2D_DEBUG") != nullptr) {
+        std::printf(
+            "vel err %.3f d %.2f v_rel %.2f est (%.3f %.3f) true (%.3f %.3f) dc %.3f ac %.2f\n", ve,
+            d, v_rel, bt.state().vel.x, bt.state().vel.y, ball.vel.x, ball.vel.y,
+            see.ball().dist_change(), see.ball().dir_change());
+      }
+      worst_vel_ratio = std::max(worst_vel_ratio, ratio);
+    }
+  }
+  std::printf("ball: rel pos err p50 %.4f p95 %.4f; vel err p95 %.3f max %.3f\n",
+              Percentile(pos_rel_err, 0.5), Percentile(pos_rel_err, 0.95),
+              Percentile(vel_err, 0.95), Percentile(vel_err, 1.0));
+  EXPECT_LT(worst_bound_ratio, 1.0);
+  EXPECT_LT(Percentile(pos_rel_err, 0.95), 0.055);
+  EXPECT_LT(worst_vel_ratio, 1.0);
+  EXPECT_LT(Percentile(vel_err, 0.95), 0.25);
+}
+
+TEST(BallTrackerTest, PredictsWithDecayAndAges) {
+  ServerParam sp;
+  BallTracker bt;
+  brain::v1::SeenBall b;
+  b.set_in_view(true);
+  b.set_distance(10.0);
+  b.set_direction(0.0);
+  b.set_dist_change(1.0);
+  b.set_dir_change(0.0);
+  bt.OnSee(b, {0, 0}, 0.0, {}, sp);
+  EXPECT_NEAR(bt.state().pos.x, 10.0, 1e-9);
+  EXPECT_NEAR(bt.state().vel.x, 1.0, 1e-9);
+  bt.Predict(sp, true);
+  EXPECT_NEAR(bt.state().pos.x, 11.0, 1e-9);
+  EXPECT_NEAR(bt.state().vel.x, 0.94, 1e-9);
+  EXPECT_EQ(bt.state().pos_count, 1);
+  // A heard report is older than our 1-cycle-old estimate: ignored.
+  bt.OnHeard({0, 0}, {0, 0}, 1, sp);
+  EXPECT_NEAR(bt.state().pos.x, 11.0, 1e-9);
+  for (int i = 0; i < 5; ++i) bt.Predict(sp, true);
+  bt.OnHeard({5, 5}, {1, 0}, 1, sp);
+  EXPECT_NEAR(bt.state().pos.x, 6.0, 1e-9);
+  EXPECT_EQ(bt.state().pos_count, 2);
+  // Close-by (B): position only, velocity re-estimated from the last sees.
+  brain::v1::SeenBall close;
+  close.set_in_view(false);
+  close.set_distance(0.7);
+  close.set_direction(-90.0);
+  bt.OnSee(close, {0, 0}, 0.0, {}, sp);
+  EXPECT_NEAR(bt.state().pos.y, -0.7, 1e-9);
+  EXPECT_EQ(bt.state().pos_count, 0);
+}
+
+class PlayerTrackerTest : public ::testing::Test {
+ protected:
+  SeeSynth synth_;
+  ServerParam sp_;
+  PlayerTracker tracker_;
+  Pose me_;
+  void SetUp() override {
+    tracker_.Reset("Us", 4);
+    me_.pos = {0, 0};
+    me_.body = 0;
+  }
+  const PlayerState* Find(const std::vector<PlayerState>& ps, int unum) {
+    for (const PlayerState& p : ps) {
+      if (p.unum == unum) return &p;
+    }
+    return nullptr;
+  }
+};
+
+TEST_F(PlayerTrackerTest, UnnamedPlayersMatchPredictedTracks) {
+  brain::v1::See s1;
+  synth_.AddPlayer(me_, {{10, 0}, {0.3, 0}}, "\"Them\"", 5, true, 0, &s1);
+  synth_.AddPlayer(me_, {{12, 8}, {}}, "\"Them\"", 7, true, 90, &s1);
+  synth_.AddPlayer(me_, {{8, -5}, {}}, "\"Us\"", 9, true, 180, &s1);
+  tracker_.OnSee(s1, me_.pos, 0.0, {}, 120.0, sp_);
+  ASSERT_EQ(tracker_.opponents().size(), 2u);
+  ASSERT_EQ(tracker_.teammates().size(), 1u);
+  EXPECT_NEAR(Find(tracker_.opponents(), 7)->body, 90.0, 1.0);
+
+  // Two steps later they moved a little; now seen from far without unum.
+  tracker_.Predict(sp_, true);
+  tracker_.Predict(sp_, true);
+  brain::v1::See s2;
+  synth_.AddPlayer(me_, {{10.6, 0.4}, {}}, "\"Them\"", 5, false, 0, &s2);
+  synth_.AddPlayer(me_, {{12.5, 7.0}, {}}, "\"Them\"", 7, false, 0, &s2);
+  synth_.AddPlayer(me_, {{40, 20}, {}}, "\"Them\"", 0, false, 0, &s2);
+  synth_.AddPlayer(me_, {{8.4, -5.5}, {}}, "\"Us\"", 9, false, 0, &s2);
+  tracker_.OnSee(s2, me_.pos, 0.0, {}, 120.0, sp_);
+  ASSERT_EQ(tracker_.opponents().size(), 3u);
+  const PlayerState* five = Find(tracker_.opponents(), 5);
+  const PlayerState* seven = Find(tracker_.opponents(), 7);
+  const PlayerState* anon = Find(tracker_.opponents(), 0);
+  ASSERT_NE(five, nullptr);
+  ASSERT_NE(seven, nullptr);
+  ASSERT_NE(anon, nullptr);
+  EXPECT_LT(five->pos.Dist({10.6, 0.4}), 0.8);
+  EXPECT_LT(seven->pos.Dist({12.5, 7.0}), 0.8);
+  EXPECT_EQ(five->pos_count, 0);
+  EXPECT_LT(anon->pos.Dist({40, 20}), 3.0);
+  EXPECT_FALSE(anon->ours);
+  ASSERT_EQ(tracker_.teammates().size(), 1u);
+  EXPECT_EQ(tracker_.teammates()[0].unum, 9);
+  EXPECT_TRUE(tracker_.teammates()[0].ours);
+}
+
+TEST_F(PlayerTrackerTest, NamedSightingAdoptsAnonymousTrack) {
+  brain::v1::See s1;
+  synth_.AddPlayer(me_, {{30, 0}, {}}, "Them", 0, false, 0, &s1);
+  tracker_.OnSee(s1, me_.pos, 0.0, {}, 120.0, sp_);
+  ASSERT_EQ(tracker_.opponents().size(), 1u);
+  EXPECT_EQ(tracker_.opponents()[0].unum, 0);
+  tracker_.Predict(sp_, true);
+  brain::v1::See s2;
+  synth_.AddPlayer(me_, {{29, 0.5}, {}}, "Them", 3, true, 0, &s2);
+  tracker_.OnSee(s2, me_.pos, 0.0, {}, 120.0, sp_);
+  ASSERT_EQ(tracker_.opponents().size(), 1u);
+  EXPECT_EQ(tracker_.opponents()[0].unum, 3);
+}
+
+TEST_F(PlayerTrackerTest, LookedAtAndNotThereIsDropped) {
+  brain::v1::See s1;
+  synth_.AddPlayer(me_, {{10, 0}, {}}, "Them", 5, true, 0, &s1);
+  synth_.AddPlayer(me_, {{-10, 0}, {}}, "Them", 6, true, 0, &s1);  // behind
+  tracker_.OnSee(s1, me_.pos, 0.0, {}, 360.0, sp_);
+  ASSERT_EQ(tracker_.opponents().size(), 2u);
+  tracker_.Predict(sp_, true);
+  // Facing +x with a 120-degree cone: #5 should be visible and is not;
+  // #6 is behind us and is kept.
+  brain::v1::See empty;
+  tracker_.OnSee(empty, me_.pos, 0.0, {}, 120.0, sp_);
+  ASSERT_EQ(tracker_.opponents().size(), 1u);
+  EXPECT_EQ(tracker_.opponents()[0].unum, 6);
+  // Stale tracks expire.
+  for (int i = 0; i < 60; ++i) tracker_.Predict(sp_, true);
+  tracker_.OnSee(empty, me_.pos, 0.0, {}, 120.0, sp_);
+  EXPECT_TRUE(tracker_.opponents().empty());
+}
+
+// --- the whole model ------------------------------------------------------
+
+brain::v1::Hello MakeHello(brain::v1::Side side, int unum) {
+  brain::v1::Hello h;
+  h.set_team_name("Us");
+  h.set_side(side);
+  h.set_unum(unum);
+  h.set_protocol_version(18);
+  h.mutable_init()->mutable_init()->set_side(side);
+  h.mutable_init()->mutable_init()->set_unum(unum);
+  h.mutable_init()->mutable_init()->set_play_mode("play_on");
+  return h;
+}
+
+brain::v1::ServerMessage SenseBody(int t, double head_angle, double speed = 0,
+                                   double speed_dir = 0) {
+  brain::v1::ServerMessage m;
+  auto* sb = m.mutable_sense_body();
+  sb->set_time(t);
+  sb->set_view_width(brain::v1::VIEW_WIDTH_NORMAL);
+  sb->set_head_angle(head_angle);
+  sb->set_speed(speed);
+  sb->set_speed_direction(speed_dir);
+  sb->set_stamina(8000);
+  return m;
+}
+
+TEST(PerceptionWorldModelTest, RightSideStateIsInOurFrame) {
+  PerceptionWorldModel wm;
+  ASSERT_TRUE(wm.Init(MakeHello(brain::v1::SIDE_RIGHT, 7)).ok());
+  SeeSynth synth;
+  Pose p;  // global
+  p.pos = {10.0, 5.0};
+  p.body = 170.0;
+  p.neck = 20.0;
+  Mover ball{{0.0, 0.0}, {0.0, 0.0}};
+  brain::v1::DecisionRequest req;
+  *req.add_messages() = SenseBody(100, 20.0);
+  brain::v1::ServerMessage see;
+  *see.mutable_see() = synth.Make(p, 100);
+  ASSERT_TRUE(synth.AddBall(p, ball, see.mutable_see()));
+  synth.AddPlayer(p, {{-5, 5}, {}}, "\"Them\"", 9, true, 0, see.mutable_see());
+  *req.add_messages() = see;
+  wm.Update(req);
+  const WorldState& s = wm.state();
+  EXPECT_EQ(s.our_side, Side::kRight);
+  EXPECT_TRUE(s.self.localized);
+  EXPECT_NEAR(s.self.pos.x, -10.0, 0.3);
+  EXPECT_NEAR(s.self.pos.y, -5.0, 0.3);
+  EXPECT_NEAR(AngleDiff(s.self.body, -10.0), 0.0, 1.0);  // 170 + 180
+  EXPECT_EQ(s.self.neck, 20.0);
+  EXPECT_LT(s.ball.pos.Length(), 0.7);
+  ASSERT_EQ(s.opponents.size(), 1u);
+  EXPECT_NEAR(s.opponents[0].pos.x, 5.0, 1.0);
+  EXPECT_NEAR(s.opponents[0].pos.y, -5.0, 1.0);
+  EXPECT_NEAR(AngleDiff(s.opponents[0].body, 180.0), 0.0, 1.5);
+
+  // Referee and score.
+  brain::v1::DecisionRequest r2;
+  *r2.add_messages() = SenseBody(101, 20.0);
+  brain::v1::ServerMessage hear;
+  hear.mutable_hear()->set_time(101);
+  hear.mutable_hear()->set_referee("goal_r_1");
+  *r2.add_messages() = hear;
+  wm.Update(r2);
+  EXPECT_EQ(wm.state().our_score, 1);
+  EXPECT_EQ(wm.state().play_mode.mode, GameMode::kGoal);
+  EXPECT_EQ(wm.state().play_mode.side, ModeSide::kOurs);
+  EXPECT_EQ(wm.ground_truth(), nullptr);
+
+  // The trace is in global coordinates.
+  std::string line;
+  WorldTraceWriter::Format(wm.state(), nullptr, &line);
+  EXPECT_NE(line.find("\"side\":\"r\""), std::string::npos);
+  const size_t at = line.find("\"self\":{\"x\":");
+  ASSERT_NE(at, std::string::npos) << line;
+  EXPECT_NEAR(std::strtod(line.c_str() + at + 12, nullptr), 10.0, 0.3) << line;
+  EXPECT_NE(line.find("{\"side\":\"l\",\"unum\":9"), std::string::npos) << line;
+}
+
+TEST(PerceptionWorldModelTest, DeadReckoningBetweenSees) {
+  PerceptionWorldModel wm;
+  ASSERT_TRUE(wm.Init(MakeHello(brain::v1::SIDE_LEFT, 2)).ok());
+  SeeSynth synth;
+  Pose p;
+  p.pos = {-20.0, 0.0};
+  p.body = 0.0;
+  brain::v1::DecisionRequest req;
+  *req.add_messages() = SenseBody(10, 0.0);
+  brain::v1::ServerMessage see;
+  *see.mutable_see() = synth.Make(p, 10);
+  *req.add_messages() = see;
+  wm.Update(req);
+  const double x0 = wm.state().self.pos.x;
+  // Turn 60 at rest (inertia 5, speed 0): body + 60.
+  PlayerCommands turn;
+  turn.body = TurnCmd{60.0};
+  wm.OnCommandsSent(turn);
+  brain::v1::DecisionRequest r2;
+  auto sb = SenseBody(11, 0.0, 0.4, -60.0);  // moving along +x, face now 60
+  sb.mutable_sense_body()->set_turn_count(1);
+  *r2.add_messages() = sb;
+  wm.Update(r2);
+  EXPECT_NEAR(wm.state().self.body, 60.0, 1.0);
+  EXPECT_NEAR(wm.state().self.vel.x, 0.4, 1e-6);
+  EXPECT_NEAR(wm.state().self.pos.x, x0 + 0.4 / 0.4, 1e-6);  // v / decay
+  EXPECT_EQ(wm.state().self.pos_count, 1);
+}
+
+TEST(PerceptionWorldModelTest, HearsTeammateBall) {
+  PerceptionWorldModel wm;
+  ASSERT_TRUE(wm.Init(MakeHello(brain::v1::SIDE_LEFT, 2)).ok());
+  brain::v1::DecisionRequest req;
+  *req.add_messages() = SenseBody(10, 0.0);
+  brain::v1::ServerMessage hear;
+  hear.mutable_hear()->set_time(10);
+  auto* tm = hear.mutable_hear()->mutable_teammate();
+  tm->set_unum(5);
+  SayMessage msg;
+  msg.ball_pos = {10.0, -3.0};
+  msg.ball_vel = {1.0, 0.0};
+  tm->set_message(EncodeSay(msg));
+  *req.add_messages() = hear;
+  wm.Update(req);
+  EXPECT_NEAR(wm.state().ball.pos.x, 11.0, 0.1);  // one step old
+  EXPECT_NEAR(wm.state().ball.vel.x, 0.94, 0.02);
+  EXPECT_EQ(wm.state().ball.pos_count, 2);
+}
+
+}  // namespace
+}  // namespace ss2d
