@@ -61,74 +61,137 @@ KickPlan KickPlanner::Plan(const KickPlanRequest& req) const {
   if (!kick_.Kickable(req.self.pos, req.ball.pos)) return best;
 
   const double body = req.self.body;
+  const double decay = sp_.ball_decay;
+  const double smax = sp_.ball_speed_max;
+  const double hit2 = (type_.player_size + sp_.ball_size) * (type_.player_size + sp_.ball_size);
+  const Vector2D target = req.target_vel;
   const BodyKinematics s0 = req.self;
   const BodyKinematics s1 = body_.Step(s0);
   const BodyKinematics s2 = body_.Step(s1);
   const BodyKinematics s3 = body_.Step(s2);
-  double best_power = HUGE_VAL;
 
-  // Keeps `last` (after the `n` prefix kicks and ball positions) if it
-  // beats the best plan so far; no allocation unless it does.
-  auto consider = [&](const Last& last, int n, const KickCommand* prefix, const Vector2D* path) {
-    if (!last.ok) return;
-    double power = last.cmd.power;
-    for (int i = 0; i < n; ++i) power += prefix[i].power;
-    const bool better =
-        last.error < best.error - 1e-9 || (last.error < best.error + 1e-9 && power < best_power);
-    if (!better) return;
-    best.kicks.assign(prefix, prefix + n);
-    best.kicks.push_back(last.cmd);
-    best.ball_path.assign(path, path + n);
-    best.final_vel = last.vel;
-    best.error = last.error;
-    best_power = power;
-  };
-
-  // One kick.
-  const KickGeometry g0{s0.pos, body, req.ball.pos, req.ball.vel};
-  consider(FinalKick(g0, req.target_vel, s1.pos), 0, nullptr, nullptr);
-  if (best.error <= options_.tolerance || options_.max_kicks < 2) {
-    best.reachable = best.error <= options_.tolerance;
-    return best;
-  }
-
-  // Two and three kicks: the first kick puts the ball at c1 (around s1).
-  struct Hold {
+  // A place the ball can be kicked from: its position, the max accel a
+  // kick there gives (kick rate * max_power, capped) and the rate.
+  struct Spot {
     Vector2D pos;
-    Vector2D vel;  // ball velocity at the start of the next cycle
-    KickCommand cmd;
+    double rate;
+    double max_accel;
   };
-  std::vector<Hold> first;
-  first.reserve(grid_.size());
-  for (const Vector2D& off : grid_) {
-    const Vector2D c1 = s1.pos + off;
-    if (!SafeHold(s1.pos, c1, req.opponents)) continue;
-    const std::optional<KickCommand> k = kick_.KickForVelocity(g0, c1 - req.ball.pos);
-    if (!k) continue;
-    first.push_back({c1, (c1 - req.ball.pos) * sp_.ball_decay, *k});
-  }
-  for (const Hold& h : first) {
-    const KickGeometry g1{s1.pos, body, h.pos, h.vel};
-    consider(FinalKick(g1, req.target_vel, s2.pos), 1, &h.cmd, &h.pos);
-  }
-  if (best.error <= options_.tolerance || options_.max_kicks < 3) {
-    best.reachable = best.error <= options_.tolerance;
-    return best;
-  }
+  auto spot = [&](const Vector2D& self, const Vector2D& ball) {
+    const double rate = kick_.KickRate(self, body, ball);
+    return Spot{ball, rate, std::min(sp_.max_power * rate, sp_.ball_accel_max)};
+  };
+  // The velocity right after a kick from `v` aiming at `want` (clipped to
+  // the reachable disc and the speed cap) -- FinalKick without the trig.
+  auto final_vel = [&](const Vector2D& v, double max_accel) {
+    const Vector2D need = target - v;
+    const double len2 = need.SquaredLength();
+    Vector2D out = len2 > max_accel * max_accel ? v + need * (max_accel / std::sqrt(len2)) : target;
+    const double speed2 = out.SquaredLength();
+    if (speed2 > smax * smax) out *= smax / std::sqrt(speed2);
+    return out;
+  };
+  // Whether a kick from `from` (ball velocity `v`, max accel `max_accel`)
+  // can send the ball to `to`; a legal step is at most smax long.
+  auto can_move = [&](const Vector2D& from, const Vector2D& v, double max_accel,
+                      const Vector2D& to) {
+    const Vector2D step = to - from;
+    return step.SquaredLength() <= smax * smax &&
+           (step - v).SquaredLength() <= max_accel * max_accel * (1.0 + 1e-12);
+  };
 
-  for (const Hold& h : first) {
-    const KickGeometry g1{s1.pos, body, h.pos, h.vel};
-    for (const Vector2D& off : grid_) {
-      const Vector2D c2 = s2.pos + off;
-      if (!SafeHold(s2.pos, c2, req.opponents)) continue;
-      const std::optional<KickCommand> k = kick_.KickForVelocity(g1, c2 - h.pos);
-      if (!k) continue;
-      const KickGeometry g2{s2.pos, body, c2, (c2 - h.pos) * sp_.ball_decay};
-      const KickCommand cmds[2] = {h.cmd, *k};
-      const Vector2D path[2] = {h.pos, c2};
-      consider(FinalKick(g2, req.target_vel, s3.pos), 2, cmds, path);
+  // Scores: the final error, then the total kick power.
+  double best_power = HUGE_VAL;
+  int best_kicks = 0, best_i1 = -1, best_i2 = -1;
+  auto better = [&](double error, double power) {
+    return error < best.error - 1e-9 || (error < best.error + 1e-9 && power < best_power);
+  };
+  auto power_of = [](const Vector2D& accel, double rate) { return accel.Length() / rate; };
+
+  const Spot start = spot(s0.pos, req.ball.pos);
+  {
+    const Vector2D v = final_vel(req.ball.vel, start.max_accel);
+    if ((req.ball.pos + v).SquaredDist(s1.pos) >= hit2) {
+      best.error = (v - target).Length();
+      best_power = power_of(v - req.ball.vel, start.rate);
+      best_kicks = 1;
     }
   }
+
+  std::vector<Spot> holds1, holds2;
+  if (best.error > options_.tolerance && options_.max_kicks >= 2) {
+    holds1.reserve(grid_.size());
+    for (const Vector2D& off : grid_) {
+      const Vector2D c1 = s1.pos + off;
+      if (!SafeHold(s1.pos, c1, req.opponents)) continue;
+      if (!can_move(req.ball.pos, req.ball.vel, start.max_accel, c1)) continue;
+      holds1.push_back(spot(s1.pos, c1));
+    }
+    for (size_t i = 0; i < holds1.size(); ++i) {
+      const Spot& h = holds1[i];
+      const Vector2D v1 = (h.pos - req.ball.pos) * decay;
+      const Vector2D v = final_vel(v1, h.max_accel);
+      if ((h.pos + v).SquaredDist(s2.pos) < hit2) continue;
+      const double error = (v - target).Length();
+      const double power =
+          power_of(h.pos - req.ball.pos - req.ball.vel, start.rate) + power_of(v - v1, h.rate);
+      if (better(error, power)) {
+        best.error = error;
+        best_power = power;
+        best_kicks = 2;
+        best_i1 = static_cast<int>(i);
+      }
+    }
+  }
+
+  if (best.error > options_.tolerance && options_.max_kicks >= 3) {
+    holds2.reserve(grid_.size());
+    for (const Vector2D& off : grid_) {
+      const Vector2D c2 = s2.pos + off;
+      if (SafeHold(s2.pos, c2, req.opponents)) holds2.push_back(spot(s2.pos, c2));
+    }
+    for (size_t i = 0; i < holds1.size(); ++i) {
+      const Spot& h1 = holds1[i];
+      const Vector2D v1 = (h1.pos - req.ball.pos) * decay;
+      const double power0 = power_of(h1.pos - req.ball.pos - req.ball.vel, start.rate);
+      for (size_t j = 0; j < holds2.size(); ++j) {
+        const Spot& h2 = holds2[j];
+        if (!can_move(h1.pos, v1, h1.max_accel, h2.pos)) continue;
+        const Vector2D v2 = (h2.pos - h1.pos) * decay;
+        const Vector2D v = final_vel(v2, h2.max_accel);
+        if ((h2.pos + v).SquaredDist(s3.pos) < hit2) continue;
+        const double error = (v - target).Length();
+        if (error > best.error + 1e-9) continue;
+        const double power =
+            power0 + power_of(h2.pos - h1.pos - v1, h1.rate) + power_of(v - v2, h2.rate);
+        if (better(error, power)) {
+          best.error = error;
+          best_power = power;
+          best_kicks = 3;
+          best_i1 = static_cast<int>(i);
+          best_i2 = static_cast<int>(j);
+        }
+      }
+    }
+  }
+
+  if (best_kicks == 0) return best;
+  // Rebuild the winning sequence with the exact commands.
+  KickGeometry g{s0.pos, body, req.ball.pos, req.ball.vel};
+  const BodyKinematics* selves[3] = {&s1, &s2, &s3};
+  for (int k = 0; k + 1 < best_kicks; ++k) {
+    const Vector2D to =
+        (k == 0 ? holds1[static_cast<size_t>(best_i1)] : holds2[static_cast<size_t>(best_i2)]).pos;
+    const std::optional<KickCommand> cmd = kick_.KickForVelocity(g, to - g.ball_pos);
+    if (!cmd) return KickPlan{};  // cannot happen: checked by can_move
+    best.kicks.push_back(*cmd);
+    best.ball_path.push_back(to);
+    g = KickGeometry{selves[k]->pos, body, to, (to - g.ball_pos) * decay};
+  }
+  const Last last = FinalKick(g, target, selves[best_kicks - 1]->pos);
+  best.kicks.push_back(last.cmd);
+  best.final_vel = last.vel;
+  best.error = last.error;
   best.reachable = best.error <= options_.tolerance;
   return best;
 }

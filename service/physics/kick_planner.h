@@ -56,8 +56,8 @@ class KickPlanner {
     double tolerance = 0.01;
     // Grid of intermediate ball positions around the player: rings between
     // the body (+ body_margin) and the kickable edge (- edge_margin).
-    int rings = 4;
-    int angles = 36;
+    int rings = 3;
+    int angles = 24;
     double body_margin = 0.1;
     double edge_margin = 0.1;
     // An intermediate ball position must be farther than this from every

@@ -128,7 +128,7 @@ TEST_F(KickPlannerTest, RandomPlansReachTargetOrReportImpossible) {
     reachable += plan.reachable ? 1 : 0;
   }
   // Most random targets are reachable in three kicks.
-  EXPECT_GT(reachable, 150);
+  EXPECT_GE(reachable, 195);  // 99.6% on 2000 such cases
 }
 
 }  // namespace
