@@ -8,3 +8,5 @@ ss2d_test(serving_test
     server_test.cc
   DEPS ss2d_serving
   LABELS serving)
+# BrainBinaryTest runs the real binary.
+add_dependencies(serving_test ss2d-brain)
