@@ -286,12 +286,12 @@ absl::Status ParseFullStateItem(SexpNode item, FullState* out) {
     return ParseArm(item, out->mutable_arm());
   } else if (name == "score") {
     // The server writes the listener's own team first (it swaps the two
-    // for a right-side player), so score_left is "our" score.
+    // for a right-side player), so the first is our score.
     SS2D_RETURN_IF_ERROR(ExpectList(item, 3, 3, "score"));
     SS2D_ASSIGN_OR_RETURN(const int first_score, IntegerAt(item, 1));
     SS2D_ASSIGN_OR_RETURN(const int second_score, IntegerAt(item, 2));
-    out->set_score_left(first_score);
-    out->set_score_right(second_score);
+    out->set_score_our(first_score);
+    out->set_score_their(second_score);
   }
   return absl::OkStatus();
 }

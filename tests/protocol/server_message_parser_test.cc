@@ -158,8 +158,8 @@ TEST(ServerMessageParserTest, FullStateGoalieArmAndCards) {
   EXPECT_EQ(fs.counts_size(), 9);
   EXPECT_EQ(fs.counts(8), 9);
   EXPECT_EQ(fs.arm().expires(), 3);
-  EXPECT_EQ(fs.score_left(), 2);
-  EXPECT_EQ(fs.score_right(), 1);
+  EXPECT_EQ(fs.score_our(), 2);
+  EXPECT_EQ(fs.score_their(), 1);
   ASSERT_EQ(fs.players_size(), 2);
   const brain::v1::FullStatePlayer& goalie = fs.players(0);
   EXPECT_TRUE(goalie.goalie());
