@@ -188,8 +188,8 @@ void FullStateWorldModel::ApplyFullState(const pb::FullState& fs) {
   const bool left = our_side_left();
   state_.cycle = fs.time();
   SetPlayMode(ParsePlayMode(fs.play_mode(), left));
-  state_.our_score = left ? fs.score_left() : fs.score_right();
-  state_.their_score = left ? fs.score_right() : fs.score_left();
+  state_.our_score = fs.score_our();
+  state_.their_score = fs.score_their();
 
   BallState& ball = state_.ball;
   ball.pos = FromGlobal({fs.ball().x(), fs.ball().y()}, side);

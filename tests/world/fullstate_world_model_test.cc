@@ -164,8 +164,8 @@ TEST(FullStateWorldModelTest, RightSideIsRotated) {
   pb::FullState* fs = m.mutable_fullstate();
   fs->set_time(120);
   fs->set_play_mode("kick_in_r");
-  fs->set_score_left(2);
-  fs->set_score_right(1);
+  fs->set_score_our(2);
+  fs->set_score_their(1);
   fs->mutable_ball()->set_x(10);
   fs->mutable_ball()->set_y(-5);
   fs->mutable_ball()->set_vx(1);
@@ -179,8 +179,9 @@ TEST(FullStateWorldModelTest, RightSideIsRotated) {
   const WorldState& s = wm.state();
   EXPECT_EQ(s.our_side, Side::kRight);
   EXPECT_EQ(s.play_mode, (PlayMode{GameMode::kKickIn, ModeSide::kOurs}));
-  EXPECT_EQ(s.our_score, 1);
-  EXPECT_EQ(s.their_score, 2);
+  // The server sends the fullstate score ours-first, for either side.
+  EXPECT_EQ(s.our_score, 2);
+  EXPECT_EQ(s.their_score, 1);
   EXPECT_EQ(s.ball.pos, Vector2D(-10, 5));
   EXPECT_EQ(s.ball.vel, Vector2D(-1, -0.5));
   EXPECT_EQ(s.self.pos, Vector2D(-20, -10));
