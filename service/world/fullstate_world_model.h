@@ -8,11 +8,12 @@
 //    parameter is returned as the error) and the substitutions so far. A
 //    second Init for the same player keeps what the model knew.
 //  - Update feeds every message in order. `fullstate` sets the cycle, play
-//    mode, score, ball and all players (right side rotated by 180 degrees
-//    into our frame); referee `hear` messages set the play mode and goals
-//    (goal_l_N / goal_r_N) the score (fullstate scores are ours-first); `sense_body` sets stamina, neck,
-//    tackle and foul state and counts stopped cycles; `change_player_type`
-//    and `score` do what they say. Unknown messages are ignored.
+//    mode, score (the server sends it ours-first), ball and all players
+//    (right side rotated by 180 degrees into our frame); referee `hear`
+//    messages set the play mode and goals (goal_l_N / goal_r_N) the score;
+//    `sense_body` sets stamina, neck, tackle and foul state and counts
+//    stopped cycles; `change_player_type` and `score` do what they say.
+//    Unknown messages are ignored.
 //  - Before the first fullstate the state is still usable: cycle, play mode,
 //    side, unum, goalie, type and stamina are known; self.localized is false.
 // Not thread-safe (one instance per session).
