@@ -27,11 +27,9 @@ std::vector<brain::v1::ServerMessage> LoadTranscript(const std::string& path) {
   return out;
 }
 
-TEST(ReplayTest, EstimateTracksFullstateTruth) {
-  const std::vector<brain::v1::ServerMessage> msgs =
-      LoadTranscript(std::string(SS2D_TEST_DATA_DIR) + "/player_v18_fullstate.txt");
-  ASSERT_GT(msgs.size(), 50u);
-
+// The hello a proxy would send after the init messages at the start of
+// `msgs`; `*first` is set to the index of the first sensation.
+brain::v1::Hello HelloFrom(const std::vector<brain::v1::ServerMessage>& msgs, size_t* first) {
   brain::v1::Hello hello;
   hello.set_team_name("TestTeam");
   hello.set_protocol_version(18);
@@ -52,6 +50,16 @@ TEST(ReplayTest, EstimateTracksFullstateTruth) {
       break;
     }
   }
+  *first = i;
+  return hello;
+}
+
+TEST(ReplayTest, EstimateTracksFullstateTruth) {
+  const std::vector<brain::v1::ServerMessage> msgs =
+      LoadTranscript(std::string(SS2D_TEST_DATA_DIR) + "/player_v18_fullstate.txt");
+  ASSERT_GT(msgs.size(), 50u);
+  size_t i = 0;
+  const brain::v1::Hello hello = HelloFrom(msgs, &i);
   ASSERT_EQ(hello.unum(), 1);
   PerceptionWorldModel wm;
   ASSERT_TRUE(wm.Init(hello).ok());
@@ -91,6 +99,45 @@ TEST(ReplayTest, EstimateTracksFullstateTruth) {
   EXPECT_LT(self_max, 0.6);
   EXPECT_LT(self_mean, 0.3);
   EXPECT_NE(trace.find("\"truth\":{"), std::string::npos);
+}
+
+// Against helios-base (no fullstate): every see localizes on the pitch,
+// the opponents are told from us by team name and the tracks stay bounded.
+TEST(ReplayTest, VsHeliosTracksOpponents) {
+  const std::vector<brain::v1::ServerMessage> msgs =
+      LoadTranscript(std::string(SS2D_TEST_DATA_DIR) + "/player_v18_vs_helios.txt");
+  ASSERT_GT(msgs.size(), 100u);
+  size_t i = 0;
+  const brain::v1::Hello hello = HelloFrom(msgs, &i);
+  PerceptionWorldModel wm;
+  ASSERT_TRUE(wm.Init(hello).ok());
+  int sees = 0, sees_with_players = 0;
+  size_t max_opponents = 0;
+  for (; i < msgs.size(); ++i) {
+    wm.Apply(msgs[i]);
+    if (!msgs[i].has_see()) continue;
+    wm.Finish();
+    ++sees;
+    const WorldState& s = wm.state();
+    ASSERT_TRUE(s.self.localized) << "cycle " << s.cycle;
+    EXPECT_LT(std::fabs(s.self.pos.x), 57.5);
+    EXPECT_LT(std::fabs(s.self.pos.y), 39.0);
+    ASSERT_NE(wm.last_pose(), std::nullopt);
+    EXPECT_LT(wm.last_pose()->pos_sigma, 0.5) << "cycle " << s.cycle;
+    EXPECT_TRUE(s.teammates.empty());  // only HELIOS_R players in this run
+    for (const PlayerState& p : s.opponents) {
+      EXPECT_FALSE(p.ours);
+      EXPECT_LT(std::fabs(p.pos.x), 60.0);
+      EXPECT_LT(std::fabs(p.pos.y), 42.0);
+    }
+    if (msgs[i].see().players_size() > 0) ++sees_with_players;
+    max_opponents = std::max(max_opponents, s.opponents.size());
+  }
+  std::printf("vs helios: %d sees, %d with players, at most %zu opponent tracks\n", sees,
+              sees_with_players, max_opponents);
+  EXPECT_GT(sees_with_players, 5);
+  EXPECT_GT(max_opponents, 0u);
+  EXPECT_LE(max_opponents, 11u);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <random>
 #include <vector>
@@ -331,6 +332,39 @@ TEST(PerceptionWorldModelTest, HearsTeammateBall) {
   EXPECT_NEAR(wm.state().ball.pos.x, 11.0, 0.1);  // one step old
   EXPECT_NEAR(wm.state().ball.vel.x, 0.94, 0.02);
   EXPECT_EQ(wm.state().ball.pos_count, 2);
+}
+
+TEST(WorldTraceTest, WritesOneLinePerDecision) {
+  WorldState est;
+  est.cycle = 12;
+  est.our_side = Side::kLeft;
+  est.self.unum = 3;
+  est.self.pos = {1.5, -2.0};
+  WorldState truth = est;
+  truth.from_fullstate = true;
+  WorldTraceWriter w;
+  ASSERT_TRUE(w.Open(::testing::TempDir(), "Us", 3).ok());
+  ASSERT_TRUE(w.Write(est, nullptr).ok());
+  ASSERT_TRUE(w.Write(est, &truth).ok());
+  const std::string path = w.path();
+  w.Close();
+  EXPECT_NE(path.find("Us_3.jsonl"), std::string::npos);
+  std::FILE* f = std::fopen(path.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  char buf[4096];
+  int lines = 0;
+  bool truth_seen = false;
+  while (std::fgets(buf, sizeof(buf), f) != nullptr) {
+    ++lines;
+    const std::string line(buf);
+    EXPECT_EQ(line.rfind("{\"cycle\":12,\"side\":\"l\",\"unum\":3,\"self\":{\"x\":1.500", 0), 0u)
+        << line;
+    truth_seen = truth_seen || line.find("\"truth\":{\"self\"") != std::string::npos;
+  }
+  std::fclose(f);
+  EXPECT_EQ(lines, 2);
+  EXPECT_TRUE(truth_seen);
+  EXPECT_FALSE(WorldTraceWriter().Open("/nonexistent-dir-ss2d", "Us", 3).ok());
 }
 
 }  // namespace

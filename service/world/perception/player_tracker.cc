@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "service/geom/angle.h"
 
@@ -184,6 +185,20 @@ void PlayerTracker::OnSee(const brain::v1::See& see, const Vector2D& self_pos, d
       if (keep) tracks[out++] = tr;
     }
     tracks.resize(out);
+    // A team has 11 players (10 besides us): over that, some tracks are
+    // duplicates; drop the stalest, anonymous ones first.
+    const size_t max_tracks = t == 0 ? 10 : 11;
+    while (tracks.size() > max_tracks) {
+      size_t worst = 0;
+      auto worse = [](const PlayerState& a, const PlayerState& b) {
+        if ((a.unum == 0) != (b.unum == 0)) return a.unum == 0;
+        return a.pos_count > b.pos_count;
+      };
+      for (size_t i = 1; i < tracks.size(); ++i) {
+        if (worse(tracks[i], tracks[worst])) worst = i;
+      }
+      tracks.erase(tracks.begin() + static_cast<std::ptrdiff_t>(worst));
+    }
   }
 }
 

@@ -15,7 +15,8 @@
 // Tracks are predicted with the player decay each step, and dropped when
 // stale (pos_count over max_count_*) or when the see covered their predicted
 // position (inside the view cone with a margin for their uncertainty, or
-// within visible_distance) and nobody matched them.
+// within visible_distance) and nobody matched them. A team keeps at most 11
+// tracks (10 for ours, without self): the stalest anonymous ones go first.
 //
 // Our team is the hello's team name; a seen name may be quoted.
 // Thread-safety: none; one instance per player session. After Reset the
