@@ -1,0 +1,294 @@
+// End-to-end tests of the proxy: a fake rcssserver (replaying recorded
+// transcripts over UDP on 127.0.0.1), a real ss2d-brain process and a real
+// ss2d-agent process. Every process is stopped by its pid.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <memory>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/e2e/child_process.h"
+#include "tests/e2e/command_checker.h"
+#include "tests/e2e/fake_rcssserver.h"
+
+namespace ss2d::e2e {
+namespace {
+
+const std::string kData = SS2D_TEST_DATA_DIR;
+const std::string kBin = SS2D_BIN_DIR;
+
+// A number from the agent's stats JSON, -1 when absent.
+long StatValue(const std::string& json, const std::string& key) {
+  const std::regex pattern("\"" + key + "\": ([0-9]+)");
+  std::smatch match;
+  if (!std::regex_search(json, match, pattern)) return -1;
+  return std::atol(match[1].str().c_str());
+}
+
+int CountThinks(const Transcript& t) {
+  return static_cast<int>(std::count(t.datagrams.begin(), t.datagrams.end(), "(think)"));
+}
+
+std::unique_ptr<ChildProcess> StartAgent(const std::string& dir, int server_port, int brain_port,
+                                         std::vector<std::string> extra = {}) {
+  std::vector<std::string> argv = {kBin + "/ss2d-agent",
+                                   "--host=127.0.0.1",
+                                   "--port=" + std::to_string(server_port),
+                                   "--team=E2E",
+                                   "--brain=127.0.0.1:" + std::to_string(brain_port),
+                                   "--match_id=e2e",
+                                   "--stats_file=" + dir + "/agent_stats.json",
+                                   "--log_level=info"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  auto agent = ChildProcess::Spawn(argv, dir + "/agent.out", dir + "/agent.err");
+  EXPECT_TRUE(agent.ok()) << agent.status();
+  return agent.ok() ? std::move(*agent) : nullptr;
+}
+
+// Every decision point answered with well-formed commands, at most one body
+// command, and (done) in synch mode.
+void ExpectAllAnswered(const FakeServerResult& result, bool synch, const std::string& agent_log) {
+  int answered = 0;
+  for (size_t i = 0; i < result.points.size(); ++i) {
+    const DecisionPoint& p = result.points[i];
+    SCOPED_TRACE("decision point " + std::to_string(i) + " (" + p.trigger + ")");
+    int body = 0;
+    for (const std::string& d : p.received) {
+      const CheckedCommands checked = CheckCommands(d);
+      EXPECT_TRUE(checked.ok) << checked.error;
+      body += checked.body_commands;
+      if (!synch) {
+        EXPECT_FALSE(checked.done) << d;
+      }
+    }
+    EXPECT_LE(body, 1) << "more than one body command in one cycle";
+    if (synch) {
+      EXPECT_TRUE(p.done) << "no (done); agent log:\n" << agent_log;
+      EXPECT_EQ(body, 1) << "a think without a body command";
+    }
+    if (!p.received.empty()) ++answered;
+  }
+  if (synch) {
+    EXPECT_EQ(answered, static_cast<int>(result.points.size()));
+  }
+}
+
+class E2eTest : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = MakeTempDir("ss2d_e2e_"); }
+  std::string dir_;
+};
+
+class SynchReplayTest : public E2eTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(SynchReplayTest, EveryThinkAnsweredByTheBrainWithCommandsAndDone) {
+  int brain_port = 0;
+  auto brain = StartBrain(dir_, &brain_port);
+  ASSERT_TRUE(brain.ok()) << brain.status();
+
+  auto transcript = LoadTranscript(kData + "/" + GetParam());
+  ASSERT_TRUE(transcript.ok()) << transcript.status();
+  const int thinks = CountThinks(*transcript);
+  ASSERT_GT(thinks, 50);
+  FakeServerOptions options;
+  options.synch = true;
+  auto server = FakeRcssserver::Start(*transcript, options);
+  ASSERT_TRUE(server.ok()) << server.status();
+
+  auto agent = StartAgent(dir_, (*server)->port(), brain_port, {"--decision_deadline_ms=200"});
+  ASSERT_NE(agent, nullptr);
+  (*server)->Wait();
+  const std::optional<int> code = agent->WaitFor(10000);
+  const std::string log = ReadFile(dir_ + "/agent.err");
+  ASSERT_TRUE(code.has_value()) << "agent did not exit after time_up; log:\n" << log;
+  EXPECT_EQ(*code, 0) << log;
+
+  const FakeServerResult& result = (*server)->result();
+  ASSERT_TRUE(result.error.empty()) << result.error;
+  EXPECT_EQ(result.init, "(init E2E (version 18))");
+  EXPECT_EQ(static_cast<int>(result.points.size()), thinks);
+  ExpectAllAnswered(result, /*synch=*/true, log);
+  EXPECT_TRUE(result.got_bye);
+  EXPECT_EQ(result.sent_to_init_port_after_init, 0);
+
+  const std::string stats = ReadFile(dir_ + "/agent_stats.json");
+  EXPECT_EQ(StatValue(stats, "decisions"), thinks) << stats;
+  EXPECT_EQ(StatValue(stats, "think"), thinks) << stats;
+  // The brain, not the fallback, answered (nearly) all of them.
+  EXPECT_GE(StatValue(stats, "brain_decisions"), thinks * 9 / 10) << stats << log;
+  EXPECT_EQ(StatValue(stats, "reconnects"), 0) << stats;
+  EXPECT_NE(log.find("round_trip_ms p50="), std::string::npos) << log;
+
+  (*brain)->Signal(SIGTERM);
+  EXPECT_TRUE((*brain)->WaitFor(5000).has_value());
+}
+
+INSTANTIATE_TEST_SUITE_P(Transcripts, SynchReplayTest,
+                         ::testing::Values("player_v18.txt", "player_v18_vs_helios.txt"));
+
+TEST_F(E2eTest, BrainKilledMidwayFallbackAnswersThenSessionResumes) {
+  int brain_port = 0;
+  auto first_brain = StartBrain(dir_, &brain_port);
+  ASSERT_TRUE(first_brain.ok()) << first_brain.status();
+  std::unique_ptr<ChildProcess> brain = std::move(*first_brain);
+
+  auto transcript = LoadTranscript(kData + "/player_v18_vs_helios.txt");
+  ASSERT_TRUE(transcript.ok()) << transcript.status();
+  const int thinks = CountThinks(*transcript);
+  constexpr int kKillAt = 25;
+  constexpr int kRestartAt = 50;
+  ASSERT_GT(thinks, kRestartAt + 40);
+
+  bool restarted = false;
+  std::string restart_error;
+  FakeServerOptions options;
+  options.synch = true;
+  options.cycle_pause_ms = 25;
+  options.after_think = [&](int index) {
+    if (index == kKillAt) {
+      brain->Signal(SIGKILL);
+      brain->WaitFor(5000);
+    } else if (index == kRestartAt) {
+      int port = brain_port;  // the same address: the agent reconnects there
+      auto again = StartBrain(dir_, &port);
+      if (again.ok()) {
+        brain = std::move(*again);
+        restarted = true;
+      } else {
+        restart_error = again.status().ToString();
+      }
+    }
+  };
+  auto server = FakeRcssserver::Start(*transcript, options);
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto agent = StartAgent(dir_, (*server)->port(), brain_port, {"--decision_deadline_ms=200"});
+  ASSERT_NE(agent, nullptr);
+  (*server)->Wait();
+  const std::optional<int> code = agent->WaitFor(10000);
+  const std::string log = ReadFile(dir_ + "/agent.err");
+  ASSERT_TRUE(code.has_value()) << log;
+  EXPECT_EQ(*code, 0) << log;
+  ASSERT_TRUE(restarted) << restart_error;
+
+  const FakeServerResult& result = (*server)->result();
+  ASSERT_TRUE(result.error.empty()) << result.error;
+  EXPECT_EQ(static_cast<int>(result.points.size()), thinks);
+  ExpectAllAnswered(result, /*synch=*/true, log);
+  EXPECT_TRUE(result.got_bye);
+
+  const std::string stats = ReadFile(dir_ + "/agent_stats.json");
+  EXPECT_EQ(StatValue(stats, "decisions"), thinks) << stats;
+  // While the brain was dead the fallback answered every think.
+  EXPECT_GE(StatValue(stats, "fallbacks"), kRestartAt - kKillAt - 1) << stats << log;
+  // Before the kill and after the restart the brain answered.
+  EXPECT_GE(StatValue(stats, "brain_decisions"), kKillAt / 2) << stats << log;
+  EXPECT_GE(StatValue(stats, "reconnects"), 1) << stats << log;
+  EXPECT_GT(StatValue(stats, "brain_decisions_after_reconnect"), 0) << stats << log;
+
+  brain->Signal(SIGTERM);
+  EXPECT_TRUE(brain->WaitFor(5000).has_value());
+}
+
+TEST_F(E2eTest, RealTimeReplayDecidesOnSeeOrAfterSenseBody) {
+  int brain_port = 0;
+  auto brain = StartBrain(dir_, &brain_port);
+  ASSERT_TRUE(brain.ok()) << brain.status();
+
+  auto transcript = LoadAnnotatedPlayerStream(kData + "/player_v18_realtime.annotated.txt");
+  ASSERT_TRUE(transcript.ok()) << transcript.status();
+  ASSERT_EQ(CountThinks(*transcript), 0);
+  FakeServerOptions options;
+  options.synch = false;
+  auto server = FakeRcssserver::Start(*transcript, options);
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto agent = StartAgent(dir_, (*server)->port(), brain_port, {"--see_wait_ms=30"});
+  ASSERT_NE(agent, nullptr);
+  (*server)->Wait();
+  const std::optional<int> code = agent->WaitFor(10000);
+  const std::string log = ReadFile(dir_ + "/agent.err");
+  ASSERT_TRUE(code.has_value()) << log;
+  EXPECT_EQ(*code, 0) << log;
+
+  const FakeServerResult& result = (*server)->result();
+  ASSERT_TRUE(result.error.empty()) << result.error;
+  ASSERT_GT(result.points.size(), 100u);
+  ExpectAllAnswered(result, /*synch=*/false, log);
+  int with_see = 0, without_see = 0, answered = 0;
+  for (const DecisionPoint& p : result.points) {
+    (p.saw_see ? with_see : without_see)++;
+    if (!p.received.empty()) ++answered;
+  }
+  ASSERT_GT(with_see, 0);
+  ASSERT_GT(without_see, 0);
+  // One decision per cycle, see or not (the datagram may be empty of a body
+  // command only when the brain chose so).
+  EXPECT_EQ(answered, static_cast<int>(result.points.size())) << log;
+  EXPECT_TRUE(result.got_bye);
+
+  const std::string stats = ReadFile(dir_ + "/agent_stats.json");
+  EXPECT_EQ(StatValue(stats, "decisions"), static_cast<long>(result.points.size())) << stats;
+  EXPECT_EQ(StatValue(stats, "think"), 0) << stats;
+  EXPECT_EQ(StatValue(stats, "see"), with_see) << stats;
+  EXPECT_EQ(StatValue(stats, "sense_body_timeout"), without_see) << stats;
+
+  (*brain)->Signal(SIGTERM);
+  EXPECT_TRUE((*brain)->WaitFor(5000).has_value());
+}
+
+// A UDP port on 127.0.0.1 where nobody answers.
+int SilentPort(int* fd) {
+  *fd = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  bind(*fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr));
+  socklen_t len = sizeof(addr);
+  getsockname(*fd, reinterpret_cast<sockaddr*>(&addr), &len);
+  return ntohs(addr.sin_port);
+}
+
+TEST_F(E2eTest, AgentWithoutServerExitsNonZeroWithOneLine) {
+  int fd = -1;
+  const int port = SilentPort(&fd);
+  auto agent = ChildProcess::Spawn(
+      {kBin + "/ss2d-agent", "--port=" + std::to_string(port), "--team=E2E", "--brain=127.0.0.1:1"},
+      dir_ + "/agent.out", dir_ + "/agent.err");
+  ASSERT_TRUE(agent.ok()) << agent.status();
+  const std::optional<int> code = (*agent)->WaitFor(15000);
+  close(fd);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_NE(*code, 0);
+  EXPECT_EQ(ReadFile(dir_ + "/agent.err"),
+            "ss2d-agent: no rcssserver answered at 127.0.0.1:" + std::to_string(port) + "\n");
+}
+
+TEST_F(E2eTest, StartScriptWithoutServerSaysSoAndExitsNonZero) {
+  int fd = -1;
+  const int port = SilentPort(&fd);
+  const std::string script = std::string(SS2D_SOURCE_DIR) + "/client-agent/start.sh";
+  auto start =
+      ChildProcess::Spawn({"/bin/bash", script, "-h", "127.0.0.1", "-p", std::to_string(port), "-t",
+                           "E2E", "-n", "3", "--brain", "127.0.0.1:1"},
+                          dir_ + "/start.out", dir_ + "/start.err");
+  ASSERT_TRUE(start.ok()) << start.status();
+  const std::optional<int> code = (*start)->WaitFor(20000);
+  close(fd);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_NE(*code, 0);
+  const std::string err = ReadFile(dir_ + "/start.err");
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find("no rcssserver answered at 127.0.0.1:" + std::to_string(port)),
+            std::string::npos)
+      << err;
+}
+
+}  // namespace
+}  // namespace ss2d::e2e
