@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
   options.listen_address = absl::GetFlag(FLAGS_listen);
   options.workers = absl::GetFlag(FLAGS_workers);
   options.max_message_bytes = absl::GetFlag(FLAGS_max_message_bytes);
-  options.registry.max_sessions = static_cast<size_t>(std::max(1, absl::GetFlag(FLAGS_max_sessions)));
+  options.registry.max_sessions =
+      static_cast<size_t>(std::max(1, absl::GetFlag(FLAGS_max_sessions)));
   options.registry.idle_timeout = absl::GetFlag(FLAGS_idle_timeout);
   options.service.timing.max_budget = absl::GetFlag(FLAGS_max_decision_time);
 

@@ -1,6 +1,7 @@
 #include "service/serving/brain_service.h"
 
 #include <chrono>
+#include <cstdio>
 #include <deque>
 #include <optional>
 #include <string>
@@ -30,8 +31,8 @@ grpc::Status ToGrpcStatus(const absl::Status& status) {
 class BrainService::Stream final
     : public grpc::ServerBidiReactor<pb::AgentMessage, pb::BrainMessage> {
  public:
-  explicit Stream(BrainService* service)
-      : service_(service), validator_(service->options_.limits) {
+  Stream(BrainService* service, std::string peer)
+      : service_(service), peer_(std::move(peer)), validator_(service->options_.limits) {
     service_->open_streams_.fetch_add(1);
     Pump();  // starts the first read
   }
@@ -91,6 +92,18 @@ class BrainService::Stream final
     if (!finish_status_.has_value()) finish_status_ = ToGrpcStatus(status);
     pending_.clear();
     outbox_.clear();
+  }
+
+  void LogEnd(const grpc::Status& status) {
+    std::string who;
+    {
+      absl::MutexLock lock(&mu_);
+      who = attached_.has_value() ? attached_->session->key().ToString() : "(no session)";
+    }
+    const std::string code =
+        absl::StatusCodeToString(static_cast<absl::StatusCode>(status.error_code()));
+    std::fprintf(stderr, "ss2d-brain: stream from %s %s ended: %s: %s\n", peer_.c_str(),
+                 who.c_str(), code.c_str(), status.error_message().c_str());
   }
 
   void Unref() {
@@ -158,7 +171,10 @@ class BrainService::Stream final
       if (start_write) StartWrite(&write_buffer_);
       if (start_read) StartRead(&read_buffer_);
       if (schedule) service_->executor_->Submit([this] { RunNext(); });
-      if (finish.has_value()) Finish(*std::move(finish));
+      if (finish.has_value()) {
+        if (!finish->ok() && service_->options_.log_stream_errors) LogEnd(*finish);
+        Finish(*std::move(finish));
+      }
 
       absl::MutexLock lock(&mu_);
       if (!repump_) {
@@ -190,7 +206,8 @@ class BrainService::Stream final
       if (next.has_value()) {
         if (!reply.ok()) {
           FailLocked(reply.status());
-        } else if (!finish_status_.has_value() && reply->body_case() != pb::BrainMessage::BODY_NOT_SET) {
+        } else if (!finish_status_.has_value() &&
+                   reply->body_case() != pb::BrainMessage::BODY_NOT_SET) {
           outbox_.push_back(*std::move(reply));
         }
       }
@@ -240,6 +257,7 @@ class BrainService::Stream final
   }
 
   BrainService* const service_;
+  const std::string peer_;
 
   // Read path only (one read outstanding at a time).
   pb::AgentMessage read_buffer_;
@@ -266,8 +284,8 @@ BrainService::BrainService(Options options, SessionRegistry* registry, Executor*
     : options_(std::move(options)), registry_(registry), executor_(executor) {}
 
 grpc::ServerBidiReactor<pb::AgentMessage, pb::BrainMessage>* BrainService::Play(
-    grpc::CallbackServerContext* /*context*/) {
-  return new Stream(this);
+    grpc::CallbackServerContext* context) {
+  return new Stream(this, context->peer());
 }
 
 }  // namespace ss2d::serving

@@ -124,9 +124,9 @@ PlayerCommands FromProto(const brain::v1::PlayerCommands& commands) {
                               commands.point_to().direction()};
   }
   if (commands.has_attention_to()) {
-    out.attention_to = AttentionCmd{commands.attention_to().off(),
-                                    commands.attention_to().our_team(),
-                                    commands.attention_to().unum()};
+    out.attention_to =
+        AttentionCmd{commands.attention_to().off(), commands.attention_to().our_team(),
+                     commands.attention_to().unum()};
   }
   return out;
 }

@@ -48,8 +48,8 @@ int RepeatedLimit(const FieldDescriptor& field, const ValidationLimits& limits) 
 absl::Status CheckString(const std::string& value, const std::string& path,
                          const ValidationLimits& limits) {
   if (value.size() > limits.max_string_bytes) {
-    return absl::InvalidArgumentError(absl::StrCat(path, " has ", value.size(),
-                                                   " bytes; at most ", limits.max_string_bytes));
+    return absl::InvalidArgumentError(
+        absl::StrCat(path, " has ", value.size(), " bytes; at most ", limits.max_string_bytes));
   }
   return absl::OkStatus();
 }
@@ -151,13 +151,13 @@ absl::Status ValidateHello(const pb::Hello& hello, const ValidationLimits& limit
   }
   const std::string team = Join(path, "team_name");
   if (hello.team_name().empty() || hello.team_name().size() > 15) {
-    return absl::InvalidArgumentError(absl::StrCat(team, " has ", hello.team_name().size(),
-                                                   " characters; must be 1..15"));
+    return absl::InvalidArgumentError(
+        absl::StrCat(team, " has ", hello.team_name().size(), " characters; must be 1..15"));
   }
   for (char c : hello.team_name()) {
     if (!IsTeamNameChar(c)) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          team, " ", Quote(hello.team_name()), " has a character outside [A-Za-z0-9_-]"));
+      return absl::InvalidArgumentError(absl::StrCat(team, " ", Quote(hello.team_name()),
+                                                     " has a character outside [A-Za-z0-9_-]"));
     }
   }
   if (hello.unum() < 1 || hello.unum() > 11) {
@@ -165,15 +165,15 @@ absl::Status ValidateHello(const pb::Hello& hello, const ValidationLimits& limit
         absl::StrCat(Join(path, "unum"), " is ", hello.unum(), "; must be 1..11"));
   }
   if (hello.side() != pb::SIDE_LEFT && hello.side() != pb::SIDE_RIGHT) {
-    return absl::InvalidArgumentError(
-        absl::StrCat(Join(path, "side"), " is ", pb::Side_Name(hello.side()),
-                     "; must be SIDE_LEFT or SIDE_RIGHT"));
+    return absl::InvalidArgumentError(absl::StrCat(Join(path, "side"), " is ",
+                                                   pb::Side_Name(hello.side()),
+                                                   "; must be SIDE_LEFT or SIDE_RIGHT"));
   }
   if (hello.protocol_version() < limits.min_protocol_version ||
       hello.protocol_version() > limits.max_protocol_version) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        Join(path, "protocol_version"), " is ", hello.protocol_version(), "; must be ",
-        limits.min_protocol_version, "..", limits.max_protocol_version));
+    return absl::InvalidArgumentError(
+        absl::StrCat(Join(path, "protocol_version"), " is ", hello.protocol_version(), "; must be ",
+                     limits.min_protocol_version, "..", limits.max_protocol_version));
   }
   if (absl::Status status = CheckId(hello.match_id(), Join(path, "match_id"), limits.max_id_bytes);
       !status.ok()) {
@@ -186,9 +186,9 @@ absl::Status ValidateHello(const pb::Hello& hello, const ValidationLimits& limit
   if (hello.has_init() && hello.init().has_init()) {
     const pb::InitReply& init = hello.init().init();
     if (init.side() != pb::SIDE_UNKNOWN && init.side() != hello.side()) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          Join(path, "init.init.side"), " is ", pb::Side_Name(init.side()),
-          " but ", Join(path, "side"), " is ", pb::Side_Name(hello.side())));
+      return absl::InvalidArgumentError(
+          absl::StrCat(Join(path, "init.init.side"), " is ", pb::Side_Name(init.side()), " but ",
+                       Join(path, "side"), " is ", pb::Side_Name(hello.side())));
     }
     if (init.unum() != 0 && init.unum() != hello.unum()) {
       return absl::InvalidArgumentError(absl::StrCat(Join(path, "init.init.unum"), " is ",
@@ -220,7 +220,8 @@ absl::Status StreamValidator::Check(const pb::AgentMessage& message) {
   switch (message.body_case()) {
     case pb::AgentMessage::kHello: {
       if (hello_seen_) {
-        return absl::InvalidArgumentError("hello: a stream carries one hello, as its first message");
+        return absl::InvalidArgumentError(
+            "hello: a stream carries one hello, as its first message");
       }
       if (absl::Status status = ValidateHello(message.hello(), limits_); !status.ok()) {
         return status;

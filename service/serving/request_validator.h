@@ -20,9 +20,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
-#include "absl/strings/string_view.h"
 
 #include "absl/status/status.h"
+#include "absl/strings/string_view.h"
 #include "google/protobuf/message.h"
 #include "ss2d/brain/v1/session.pb.h"
 
@@ -52,8 +52,8 @@ struct ValidationLimits {
 
 // Finite numbers and bounded sizes everywhere in `message`. `path` names
 // `message` in reasons ("" for a root, whose fields then start the path).
-absl::Status ValidateMessageFields(const google::protobuf::Message& message,
-                                   absl::string_view path, const ValidationLimits& limits);
+absl::Status ValidateMessageFields(const google::protobuf::Message& message, absl::string_view path,
+                                   const ValidationLimits& limits);
 
 // All rules for one Hello / DecisionRequest (fields included). `path` as above.
 absl::Status ValidateHello(const brain::v1::Hello& hello, const ValidationLimits& limits,

@@ -20,7 +20,8 @@ std::string HostOf(const std::string& address) {
 absl::StatusOr<std::unique_ptr<BrainServer>> BrainServer::Start(ServerOptions options,
                                                                 SessionFactories factories) {
   if (!factories.world_model || !factories.strategy) {
-    return absl::InvalidArgumentError("BrainServer needs both a world model and a strategy factory");
+    return absl::InvalidArgumentError(
+        "BrainServer needs both a world model and a strategy factory");
   }
   if (options.max_message_bytes <= 0) {
     return absl::InvalidArgumentError(
@@ -34,14 +35,18 @@ absl::StatusOr<std::unique_ptr<BrainServer>> BrainServer::Start(ServerOptions op
   server->registry_ =
       std::make_unique<SessionRegistry>(std::move(options.registry), std::move(factories));
   server->executor_ = std::make_unique<Executor>(workers);
-  server->service_ = std::make_unique<BrainService>(std::move(options.service),
-                                                    server->registry_.get(),
-                                                    server->executor_.get());
+  server->service_ = std::make_unique<BrainService>(
+      std::move(options.service), server->registry_.get(), server->executor_.get());
 
   grpc::ServerBuilder builder;
   builder.AddListeningPort(options.listen_address, grpc::InsecureServerCredentials(),
                            &server->port_);
   builder.SetMaxReceiveMessageSize(options.max_message_bytes);
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIME_MS,
+                             static_cast<int>(absl::ToInt64Milliseconds(options.keepalive_time)));
+  builder.AddChannelArgument(
+      GRPC_ARG_KEEPALIVE_TIMEOUT_MS,
+      static_cast<int>(absl::ToInt64Milliseconds(options.keepalive_timeout)));
   builder.RegisterService(server->service_.get());
   server->server_ = builder.BuildAndStart();
   if (server->server_ == nullptr || server->port_ == 0) {

@@ -34,6 +34,10 @@ struct ServerOptions {
   int workers = 0;
   // Larger incoming messages fail with RESOURCE_EXHAUSTED (by gRPC).
   int max_message_bytes = 4 * 1024 * 1024;
+  // HTTP/2 keepalive pings, so streams of vanished proxies end (and their
+  // sessions can become idle) even when no FIN ever arrives.
+  absl::Duration keepalive_time = absl::Seconds(30);
+  absl::Duration keepalive_timeout = absl::Seconds(10);
   // How often the janitor drops idle sessions.
   absl::Duration janitor_period = absl::Seconds(30);
   SessionRegistry::Options registry;

@@ -85,8 +85,8 @@ absl::StatusOr<pb::Decision> Session::Decide(uint64_t owner, const pb::DecisionR
   const SteadyClock::time_point started = SteadyClock::now();
   absl::MutexLock lock(&mu_);
   if (!IsOwner(owner)) {
-    return absl::AbortedError(absl::StrCat("session ", id_, " (", key_.ToString(),
-                                           ") was taken over by a newer stream"));
+    return absl::AbortedError(
+        absl::StrCat("session ", id_, " (", key_.ToString(), ") was taken over by a newer stream"));
   }
   Touch();
   if (request.has_previous_sent()) world_model_->OnCommandsSent(FromProto(request.previous_sent()));

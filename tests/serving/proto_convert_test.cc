@@ -31,8 +31,8 @@ TEST(ProtoConvertTest, TackleWithoutFoulLeavesFoulAbsent) {
 
 // Every body command survives ToProto -> FromProto.
 TEST(ProtoConvertTest, BodyCommandsRoundTrip) {
-  const BodyCmd bodies[] = {DashCmd{50.0, -90.0}, TurnCmd{33.0},        KickCmd{100.0, 45.0},
-                            TackleCmd{10.0, true}, CatchCmd{-20.0},     MoveCmd{{-10.0, 5.5}}};
+  const BodyCmd bodies[] = {DashCmd{50.0, -90.0},  TurnCmd{33.0},   KickCmd{100.0, 45.0},
+                            TackleCmd{10.0, true}, CatchCmd{-20.0}, MoveCmd{{-10.0, 5.5}}};
   for (const BodyCmd& body : bodies) {
     PlayerCommands commands;
     commands.body = body;

@@ -3,13 +3,12 @@
 // and the ss2d-brain binary itself (flags, port file, SIGTERM).
 #include "service/serving/server.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
@@ -304,11 +303,11 @@ std::vector<HostileCase> HostileCases() {
   cases.push_back(
       {"50 MB message", {hello, DecisionMsg(huge)}, grpc::StatusCode::RESOURCE_EXHAUSTED, ""});
 
-  cases.push_back({"sequence going back",
-                   {hello, DecisionMsg(PlayerClient::Request(5, 1)),
-                    DecisionMsg(PlayerClient::Request(4, 2))},
-                   grpc::StatusCode::INVALID_ARGUMENT,
-                   "must increase"});
+  cases.push_back(
+      {"sequence going back",
+       {hello, DecisionMsg(PlayerClient::Request(5, 1)), DecisionMsg(PlayerClient::Request(4, 2))},
+       grpc::StatusCode::INVALID_ARGUMENT,
+       "must increase"});
 
   pb::AgentMessage empty;
   cases.push_back({"empty message", {empty}, grpc::StatusCode::INVALID_ARGUMENT, "no body"});
@@ -409,9 +408,18 @@ TEST_F(BrainServerTest, ManySessionsFromTwoMatchesAreAllAnswered) {
   EXPECT_EQ(counters_.world_models_made.load(), 44);
 }
 
+TEST_F(BrainServerTest, ShutdownEndsOpenStreams) {
+  PlayerClient client(channel_);
+  ASSERT_TRUE(client.Hello(MakeHello("m1", "Alpha", 3)).has_value());
+  ASSERT_TRUE(client.Decide(1, 1).has_value());
+  server_->Shutdown(absl::ZeroDuration());
+  EXPECT_FALSE(client.Decide(2, 2).has_value());
+  EXPECT_FALSE(client.Drain().ok());
+  server_->Shutdown();  // idempotent
+}
+
 TEST(BrainBinaryTest, ServesWritesItsPortAndExitsOnSigterm) {
-  const std::string port_file =
-      absl::StrCat(::testing::TempDir(), "/ss2d_brain_port_", getpid());
+  const std::string port_file = absl::StrCat(::testing::TempDir(), "/ss2d_brain_port_", getpid());
   std::remove(port_file.c_str());
   const std::string binary = std::string(SS2D_BIN_DIR) + "/ss2d-brain";
   const std::string port_flag = "--port_file=" + port_file;
@@ -419,8 +427,8 @@ TEST(BrainBinaryTest, ServesWritesItsPortAndExitsOnSigterm) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    execl(binary.c_str(), binary.c_str(), "--listen=127.0.0.1:0", port_flag.c_str(),
-          "--workers=2", static_cast<char*>(nullptr));
+    execl(binary.c_str(), binary.c_str(), "--listen=127.0.0.1:0", port_flag.c_str(), "--workers=2",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   // Bounded wait for the port file (the child writes it once it listens).

@@ -94,9 +94,9 @@ TEST_F(SessionRegistryTest, ChangedHelloReinitializes) {
   absl::StatusOr<SessionRegistry::Attached> resumed = registry.Attach(changed);
   ASSERT_TRUE(resumed.ok());
   EXPECT_TRUE(resumed->resumed);
-  EXPECT_EQ(counters_.inits.load(), 2);               // Init again on the same model
-  EXPECT_EQ(counters_.world_models_made.load(), 1);   // same kind of model
-  EXPECT_EQ(counters_.strategies_made.load(), 1);     // same strategy name
+  EXPECT_EQ(counters_.inits.load(), 2);              // Init again on the same model
+  EXPECT_EQ(counters_.world_models_made.load(), 1);  // same kind of model
+  EXPECT_EQ(counters_.strategies_made.load(), 1);    // same strategy name
 
   changed.set_use_fullstate(false);
   changed.set_strategy("other");
