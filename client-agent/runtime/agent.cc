@@ -1,6 +1,7 @@
 #include "client-agent/runtime/agent.h"
 
 #include <cstdio>
+#include <fstream>
 #include <memory>
 
 #include "absl/strings/str_cat.h"
@@ -28,6 +29,14 @@ int RunAgent(const AgentConfig& config, const std::atomic<bool>& stop) {
   }
   const brain::v1::InitParams& init = server.init_params();
   SetLogTag(absl::StrCat("[", config.server.team, " ", init.init().unum(), "]"));
+  if (!config.ready_file.empty()) {
+    const std::string tmp = config.ready_file + ".tmp";
+    std::ofstream(tmp) << (init.init().side() == brain::v1::SIDE_RIGHT ? "r" : "l") << " "
+                       << init.init().unum() << "\n";
+    if (std::rename(tmp.c_str(), config.ready_file.c_str()) != 0) {
+      Log(LogLevel::kWarning, absl::StrCat("cannot write ", config.ready_file));
+    }
+  }
 
   brain::v1::Hello hello;
   hello.set_match_id(config.match_id);

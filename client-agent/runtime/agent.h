@@ -23,6 +23,8 @@ struct AgentConfig {
   std::string strategy;
   bool use_fullstate = false;
   std::string stats_file;
+  // Written ("l 3\n") once the server answered the init.
+  std::string ready_file;
 };
 
 int RunAgent(const AgentConfig& config, const std::atomic<bool>& stop);

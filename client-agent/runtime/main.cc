@@ -33,6 +33,8 @@ ABSL_FLAG(int, server_timeout_ms, 5000,
           "exit when the server has been silent this long (it went away), ms");
 ABSL_FLAG(bool, use_fullstate, false, "ask the brain to use fullstate when the server sends it");
 ABSL_FLAG(std::string, stats_file, "", "write a JSON summary of the proxy's stats here at exit");
+ABSL_FLAG(std::string, ready_file, "",
+          "write 'SIDE UNUM' here once the server answered the init (for launchers)");
 ABSL_FLAG(std::string, log_level, "warning", "error, warning, info or debug");
 
 namespace {
@@ -72,6 +74,7 @@ int main(int argc, char** argv) {
   config.loop.see_wait_ms = absl::GetFlag(FLAGS_see_wait_ms);
   config.loop.server_silence_ms = absl::GetFlag(FLAGS_server_timeout_ms);
   config.stats_file = absl::GetFlag(FLAGS_stats_file);
+  config.ready_file = absl::GetFlag(FLAGS_ready_file);
   if (absl::GetFlag(FLAGS_reconnect) && config.unum_hint <= 0) {
     std::fprintf(stderr, "ss2d-agent: --reconnect needs --unum_hint N (1..11)\n");
     return 2;

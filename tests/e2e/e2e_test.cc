@@ -274,6 +274,7 @@ TEST_F(E2eTest, StartScriptWithoutServerSaysSoAndExitsNonZero) {
   int fd = -1;
   const int port = SilentPort(&fd);
   const std::string script = std::string(SS2D_SOURCE_DIR) + "/client-agent/start.sh";
+  setenv("SS2D_BIN_DIR", kBin.c_str(), 1);  // the binaries of this build
   auto start =
       ChildProcess::Spawn({"/bin/bash", script, "-h", "127.0.0.1", "-p", std::to_string(port), "-t",
                            "E2E", "-n", "3", "--brain", "127.0.0.1:1"},

@@ -1,0 +1,173 @@
+#!/bin/bash
+# start.sh: start one team of ss2d-agent players against rcssserver, in the
+# style of helios-base's start script.
+#
+#   start.sh -h HOST -p PORT -t TEAM [--brain HOST:PORT] [-n N] [--match-id ID]
+#            [--fullstate] [--stats-dir DIR] [-- extra ss2d-agent flags]
+#
+# - Starts the goalie first, then players 2..N (small sleeps between).
+# - The goalie doubles as the probe: when no rcssserver answers it, the one
+#   line it prints says so and this script exits non-zero at once.
+# - Without --brain it starts its own ss2d-brain on a free 127.0.0.1 port
+#   and stops it (by pid) when the players have ended.
+# - Waits for all players; on SIGINT/SIGTERM it stops every child by pid.
+# - Binaries: $SS2D_BIN_DIR, else ../build/bin relative to this script.
+set -u
+
+usage() {
+  cat <<EOF
+usage: $(basename "$0") [options] [-- extra ss2d-agent flags]
+  -h, --host HOST       rcssserver host (default 127.0.0.1)
+  -p, --port PORT       rcssserver player port (default 6000)
+  -t, --team TEAM       team name (default ss2d)
+  -n, --number N        number of players, 1..11 (default 11); 1 = the goalie
+      --brain HOST:PORT use a running ss2d-brain (default: start a local one)
+      --match-id ID     match id shared by the players (default: TEAM-TIME-PID)
+      --fullstate       ask the brain to use fullstate when the server sends it
+      --stats-dir DIR   each player writes DIR/TEAM-N.json at exit
+      --help            this text
+EOF
+}
+
+HOST=127.0.0.1
+PORT=6000
+TEAM=ss2d
+NUMBER=11
+BRAIN=""
+MATCH_ID=""
+FULLSTATE=0
+STATS_DIR=""
+EXTRA=()
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -h|--host) HOST="${2:?-h needs a host}"; shift 2 ;;
+    -p|--port) PORT="${2:?-p needs a port}"; shift 2 ;;
+    -t|--team) TEAM="${2:?-t needs a team name}"; shift 2 ;;
+    -n|--number) NUMBER="${2:?-n needs a number}"; shift 2 ;;
+    --brain) BRAIN="${2:?--brain needs HOST:PORT}"; shift 2 ;;
+    --match-id) MATCH_ID="${2:?--match-id needs an id}"; shift 2 ;;
+    --fullstate) FULLSTATE=1; shift ;;
+    --stats-dir) STATS_DIR="${2:?--stats-dir needs a directory}"; shift 2 ;;
+    --help) usage; exit 0 ;;
+    --) shift; EXTRA=("$@"); break ;;
+    *) echo "start.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+case "$NUMBER" in
+  ''|*[!0-9]*) echo "start.sh: -n must be 1..11" >&2; exit 2 ;;
+esac
+if [ "$NUMBER" -lt 1 ] || [ "$NUMBER" -gt 11 ]; then
+  echo "start.sh: -n must be 1..11" >&2
+  exit 2
+fi
+
+SCRIPT_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+BIN_DIR="${SS2D_BIN_DIR:-$SCRIPT_DIR/../build/bin}"
+AGENT="$BIN_DIR/ss2d-agent"
+BRAIN_BIN="$BIN_DIR/ss2d-brain"
+if [ ! -x "$AGENT" ]; then
+  echo "start.sh: no ss2d-agent at $AGENT (build it, or set SS2D_BIN_DIR)" >&2
+  exit 2
+fi
+if [ -z "$BRAIN" ] && [ ! -x "$BRAIN_BIN" ]; then
+  echo "start.sh: no ss2d-brain at $BRAIN_BIN (build it, set SS2D_BIN_DIR, or pass --brain)" >&2
+  exit 2
+fi
+[ -n "$MATCH_ID" ] || MATCH_ID="$TEAM-$(date +%s)-$$"
+if [ -n "$STATS_DIR" ]; then
+  mkdir -p "$STATS_DIR" || exit 2
+fi
+
+WORK_DIR="$(mktemp -d "${TMPDIR:-/tmp}/ss2d-start.XXXXXX")" || exit 2
+PLAYER_PIDS=()
+BRAIN_PID=""
+
+stop_children() {
+  local pid
+  for pid in "${PLAYER_PIDS[@]}"; do
+    kill -TERM "$pid" 2>/dev/null
+  done
+  for pid in "${PLAYER_PIDS[@]}"; do
+    wait "$pid" 2>/dev/null
+  done
+  PLAYER_PIDS=()
+  if [ -n "$BRAIN_PID" ]; then
+    kill -TERM "$BRAIN_PID" 2>/dev/null
+    wait "$BRAIN_PID" 2>/dev/null
+    BRAIN_PID=""
+  fi
+}
+
+cleanup() {
+  stop_children
+  rm -rf "$WORK_DIR"
+}
+
+on_signal() {
+  trap - INT TERM
+  cleanup
+  exit 130
+}
+trap on_signal INT TERM
+
+# A local brain unless one was given.
+if [ -z "$BRAIN" ]; then
+  "$BRAIN_BIN" --listen 127.0.0.1:0 --port_file "$WORK_DIR/brain.port" \
+      >"$WORK_DIR/brain.log" 2>&1 &
+  BRAIN_PID=$!
+  for _ in $(seq 1 100); do
+    [ -s "$WORK_DIR/brain.port" ] && break
+    if ! kill -0 "$BRAIN_PID" 2>/dev/null; then break; fi
+    sleep 0.1
+  done
+  if [ ! -s "$WORK_DIR/brain.port" ]; then
+    echo "start.sh: the local ss2d-brain did not start: $(tail -n 3 "$WORK_DIR/brain.log" | tr '\n' ' ')" >&2
+    cleanup
+    exit 1
+  fi
+  BRAIN="127.0.0.1:$(tr -d '[:space:]' <"$WORK_DIR/brain.port")"
+fi
+
+start_player() {  # start_player INDEX [--goalie]
+  local index="$1"
+  shift
+  local args=(--host "$HOST" --port "$PORT" --team "$TEAM" --brain "$BRAIN"
+              --match_id "$MATCH_ID" --ready_file "$WORK_DIR/ready.$index")
+  [ "$FULLSTATE" = 1 ] && args+=(--use_fullstate)
+  [ -n "$STATS_DIR" ] && args+=(--stats_file "$STATS_DIR/$TEAM-$index.json")
+  "$AGENT" "${args[@]}" "$@" "${EXTRA[@]}" &
+  PLAYER_PIDS+=($!)
+}
+
+# The goalie first; it is also the probe for a server.
+start_player 1 --goalie
+GOALIE_PID="${PLAYER_PIDS[0]}"
+while [ ! -e "$WORK_DIR/ready.1" ]; do
+  if ! kill -0 "$GOALIE_PID" 2>/dev/null; then
+    wait "$GOALIE_PID"
+    code=$?
+    PLAYER_PIDS=()
+    # The agent printed why (e.g. "no rcssserver answered at HOST:PORT").
+    cleanup
+    [ "$code" -ne 0 ] || code=1
+    exit "$code"
+  fi
+  sleep 0.05
+done
+
+for i in $(seq 2 "$NUMBER"); do
+  sleep 0.1
+  start_player "$i"
+done
+
+# Wait for every player (wait returns early when a trapped signal arrives;
+# the trap then cleans up and exits).
+status=0
+for pid in "${PLAYER_PIDS[@]}"; do
+  wait "$pid" || status=$?
+done
+PLAYER_PIDS=()
+cleanup
+exit "$status"
