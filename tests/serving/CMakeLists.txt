@@ -6,7 +6,8 @@ ss2d_test(serving_test
     request_validator_test.cc
     session_registry_test.cc
     server_test.cc
-  DEPS ss2d_serving
+    transcript_replay_test.cc
+  DEPS ss2d_serving ss2d_protocol
   LABELS serving)
 # BrainBinaryTest runs the real binary.
 add_dependencies(serving_test ss2d-brain)

@@ -447,6 +447,7 @@ TEST(BrainBinaryTest, ServesWritesItsPortAndExitsOnSigterm) {
     std::optional<pb::Decision> decision = client.Decide(1, 0);
     ASSERT_TRUE(decision.has_value());
     EXPECT_EQ(decision->sequence(), 1u);
+    EXPECT_TRUE(decision->commands().has_body());  // the real baseline strategy
     EXPECT_TRUE(client.Close().ok());
   }
   ASSERT_EQ(kill(pid, SIGTERM), 0);
