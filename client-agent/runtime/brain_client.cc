@@ -122,11 +122,6 @@ void BrainClient::Run() {
   std::shared_ptr<grpc::Channel> channel;
   bool first_failure_logged = false;
   while (true) {
-    {
-      std::unique_lock<std::mutex> lock(mu_);
-      cv_.wait(lock, [this] { return stopping_ || hello_.has_value(); });
-      if (stopping_) return;
-    }
     if (!channel) {
       channel =
           grpc::CreateCustomChannel(options_.target, grpc::InsecureChannelCredentials(), args);
@@ -148,6 +143,13 @@ void BrainClient::Run() {
       }
       backoff_ms = std::min(backoff_ms * 2, options_.max_backoff_ms);
       continue;
+    }
+    {
+      // Connected early (while the server handshake runs); the stream opens
+      // once the Hello is known.
+      std::unique_lock<std::mutex> lock(mu_);
+      cv_.wait(lock, [this] { return stopping_ || hello_.has_value(); });
+      if (stopping_) return;
     }
     const bool was_live = RunStream(channel);
     {

@@ -6,7 +6,8 @@ ss2d_test(e2e_test
     fake_rcssserver.cc
     child_process.cc
     command_checker.cc
-  DEPS absl::status absl::statusor Threads::Threads
+    fake_brain.cc
+  DEPS ss2d_proto absl::status absl::statusor Threads::Threads
   LABELS e2e)
 target_compile_definitions(e2e_test PRIVATE SS2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The test runs the binaries; build them first.

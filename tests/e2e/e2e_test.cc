@@ -17,6 +17,7 @@
 #include "gtest/gtest.h"
 #include "tests/e2e/child_process.h"
 #include "tests/e2e/command_checker.h"
+#include "tests/e2e/fake_brain.h"
 #include "tests/e2e/fake_rcssserver.h"
 
 namespace ss2d::e2e {
@@ -241,6 +242,86 @@ TEST_F(E2eTest, RealTimeReplayDecidesOnSeeOrAfterSenseBody) {
 
   (*brain)->Signal(SIGTERM);
   EXPECT_TRUE((*brain)->WaitFor(5000).has_value());
+}
+
+TEST_F(E2eTest, LateBrainAnswersAreReplacedByTheFallbackAndDropped) {
+  constexpr int kLateEvery = 3;
+  FakeBrain brain(kLateEvery, /*late_ms=*/120);
+  ASSERT_GT(brain.port(), 0);
+  auto transcript = LoadTranscript(kData + "/player_v18.txt");
+  ASSERT_TRUE(transcript.ok()) << transcript.status();
+  const int thinks = CountThinks(*transcript);
+  FakeServerOptions options;
+  options.cycle_pause_ms = 60;  // the fake brain catches up between cycles
+  auto server = FakeRcssserver::Start(*transcript, options);
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto agent = StartAgent(dir_, (*server)->port(), brain.port(), {"--decision_deadline_ms=40"});
+  ASSERT_NE(agent, nullptr);
+  (*server)->Wait();
+  const std::optional<int> code = agent->WaitFor(10000);
+  const std::string log = ReadFile(dir_ + "/agent.err");
+  ASSERT_TRUE(code.has_value()) << log;
+  EXPECT_EQ(*code, 0) << log;
+
+  const FakeServerResult& result = (*server)->result();
+  ASSERT_TRUE(result.error.empty()) << result.error;
+  ASSERT_EQ(static_cast<int>(result.points.size()), thinks);
+  ExpectAllAnswered(result, /*synch=*/true, log);
+  // The brain's answers carry (say "sN") for request N. Late ones (N a
+  // multiple of kLateEvery) must never reach the server; the others arrive
+  // in order, each in the cycle of its own think.
+  const std::regex say("\\(say \"?s([0-9]+)\"?\\)");
+  long last = 0;
+  int from_brain = 0;
+  for (const DecisionPoint& p : result.points) {
+    for (const std::string& d : p.received) {
+      std::smatch match;
+      if (!std::regex_search(d, match, say)) continue;
+      const long n = std::atol(match[1].str().c_str());
+      EXPECT_NE(n % kLateEvery, 0) << "a late answer was sent: " << d;
+      EXPECT_GT(n, last) << d;
+      last = n;
+      ++from_brain;
+    }
+  }
+  EXPECT_GE(from_brain, thinks / 2) << log;
+  EXPECT_EQ(brain.sequence_errors(), 0);
+  EXPECT_LE(brain.requests(), thinks);
+  const std::string stats = ReadFile(dir_ + "/agent_stats.json");
+  EXPECT_EQ(StatValue(stats, "brain_decisions"), from_brain) << stats;
+  EXPECT_GE(StatValue(stats, "fallbacks"), brain.requests() / kLateEvery) << stats;
+  EXPECT_GE(StatValue(stats, "late_decisions_dropped"), brain.requests() / kLateEvery - 1) << stats;
+
+  // The Hello told the brain who this player is, with the init parameters.
+  const brain::v1::Hello hello = brain.hello();
+  EXPECT_EQ(hello.match_id(), "e2e");
+  EXPECT_EQ(hello.team_name(), "E2E");
+  EXPECT_EQ(hello.side(), brain::v1::SIDE_LEFT);
+  EXPECT_EQ(hello.unum(), 1);
+  EXPECT_EQ(hello.protocol_version(), 18);
+  EXPECT_EQ(hello.init().player_types_size(), 18);
+  EXPECT_TRUE(hello.init().server_param().synch_mode());
+  EXPECT_TRUE(brain.got_goodbye());
+}
+
+TEST_F(E2eTest, AgentExitsWhenTheServerGoesSilent) {
+  FakeBrain brain(0, 0);
+  auto transcript = LoadTranscript(kData + "/player_v18.txt");
+  ASSERT_TRUE(transcript.ok()) << transcript.status();
+  FakeServerOptions options;
+  options.send_time_up = false;
+  options.bye_timeout_ms = 0;
+  auto server = FakeRcssserver::Start(*transcript, options);
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto agent = StartAgent(dir_, (*server)->port(), brain.port(), {"--server_timeout_ms=1000"});
+  ASSERT_NE(agent, nullptr);
+  (*server)->Wait();
+  const std::optional<int> code = agent->WaitFor(10000);
+  const std::string log = ReadFile(dir_ + "/agent.err");
+  ASSERT_TRUE(code.has_value()) << log;
+  EXPECT_EQ(*code, 3) << log;
+  EXPECT_NE(log.find("went away"), std::string::npos) << log;
+  EXPECT_EQ(StatValue(ReadFile(dir_ + "/agent_stats.json"), "decisions"), CountThinks(*transcript));
 }
 
 // A UDP port on 127.0.0.1 where nobody answers.

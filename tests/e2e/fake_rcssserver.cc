@@ -193,7 +193,7 @@ void FakeRcssserver::Run() {
     if (t >= 0) last_time = t;
   }
   const std::string time_up = "(hear " + std::to_string(last_time + 1) + " referee time_up)";
-  send(fd, time_up.c_str(), time_up.size() + 1, 0);
+  if (options_.send_time_up) send(fd, time_up.c_str(), time_up.size() + 1, 0);
   const auto until = Clock::now() + std::chrono::milliseconds(options_.bye_timeout_ms);
   while (!result_.got_bye && Clock::now() < until) {
     std::optional<Received> r = ReceiveOne(fd, MsUntil(until));

@@ -47,6 +47,8 @@ struct FakeServerOptions {
   // Synch mode: pause after each answered think.
   int cycle_pause_ms = 0;
   int bye_timeout_ms = 3000;
+  // false: end silently (as if the server went away) instead of time_up.
+  bool send_time_up = true;
   std::function<void(int think_index)> after_think;
 };
 
