@@ -9,6 +9,7 @@ add_subdirectory(geom)
 add_subdirectory(params)
 add_subdirectory(physics)
 add_subdirectory(world)
+add_subdirectory(chain)
 add_subdirectory(behavior)
 add_subdirectory(serving)
 

@@ -1,0 +1,82 @@
+#include "service/chain/reach_check.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ss2d::chain {
+namespace {
+
+// Distance from `p` to the segment a-b.
+double SegmentDist(const Vector2D& p, const Vector2D& a, const Vector2D& b) {
+  const Vector2D ab = b - a;
+  const double len2 = ab.SquaredLength();
+  if (len2 <= 1e-12) return p.Dist(a);
+  const double t = std::clamp((p - a).Dot(ab) / len2, 0.0, 1.0);
+  return p.Dist(a + ab * t);
+}
+
+// Frozen cycles assumed for an opponent seen tackling (as
+// InterceptEstimator::Options::seen_tackling_frozen).
+constexpr int kTacklingFrozen = 5;
+
+}  // namespace
+
+InterceptPlayer ToInterceptPlayer(const PlayerSnap& p, bool ours) {
+  InterceptPlayer ip;
+  ip.body = {p.pos, p.vel, p.body};
+  ip.type_id = p.type_id;
+  ip.goalie = p.goalie;
+  ip.ours = ours;
+  ip.frozen = p.tackling ? kTacklingFrozen : 0;
+  return ip;
+}
+
+OpponentReach FirstOpponentReach(const ChainModels& models, const PredictState& state,
+                                 const BallKinematics& ball, int horizon) {
+  OpponentReach best;
+  horizon = std::clamp(horizon, 0, ChainModels::kMaxCycles);
+  const Vector2D end = models.ball().FuturePos(ball.pos, ball.vel, horizon);
+  for (int i = 0; i < state.num_opponents; ++i) {
+    const PlayerSnap& o = state.opponents[static_cast<size_t>(i)];
+    const TypeModels& tm = models.type(o.type_id);
+    // Upper bound of how far the opponent gets in `horizon` cycles: the
+    // dash reach from rest plus its current drift.
+    const double control = o.goalie ? std::max(tm.type.kickable_area, tm.type.max_catchable_dist)
+                                    : tm.type.kickable_area;
+    const double drift = o.vel.Length() / std::max(1e-6, 1.0 - tm.type.player_decay);
+    const double reach = tm.dash_reach[static_cast<size_t>(horizon)] + drift + control + 0.01;
+    if (SegmentDist(o.pos, ball.pos, end) > reach) continue;
+    const InterceptResult r = models.intercept().Estimate(ToInterceptPlayer(o, false), ball);
+    if (r.cycles <= horizon && r.cycles < best.cycles) {
+      best.cycles = r.cycles;
+      best.index = i;
+    }
+  }
+  return best;
+}
+
+int CyclesToPoint(const ChainModels& models, const PlayerSnap& player, bool ours,
+                  const Vector2D& point) {
+  return models.intercept().Estimate(ToInterceptPlayer(player, ours), {point, Vector2D()}).cycles;
+}
+
+double OneKickSpeed(const ChainModels& models, const PredictState& state, const PlayerSnap& kicker,
+                    double dir) {
+  const TypeModels& tm = models.type(kicker.type_id);
+  if (!state.exact) return tm.typical_one_kick_speed;
+  KickGeometry g;
+  g.player_pos = kicker.pos;
+  g.body = kicker.body;
+  g.ball_pos = state.ball_pos;
+  g.ball_vel = state.ball_vel;
+  const OneKickResult r = tm.kick.BestOneKick(g, dir);
+  return r.possible ? r.speed : 0.0;
+}
+
+int KickCountFor(double speed, double one_kick_speed, double speed_max) {
+  if (speed > speed_max + 1e-9) return 0;
+  if (speed <= one_kick_speed + 1e-9) return 1;
+  return speed > 2.5 ? 3 : 2;
+}
+
+}  // namespace ss2d::chain
