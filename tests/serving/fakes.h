@@ -6,9 +6,11 @@
 #define SS2D_TESTS_SERVING_FAKES_H_
 
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <string>
 
+#include "absl/synchronization/notification.h"
 #include "service/behavior/strategy.h"
 #include "service/serving/session.h"
 #include "service/world/world_model.h"
@@ -22,6 +24,13 @@ struct FakeCounters {
   std::atomic<int> updates{0};
   std::atomic<int> commands_sent{0};
   std::atomic<int> decides{0};
+  // The budget deadline of the latest Decide, steady_clock ticks.
+  std::atomic<int64_t> last_deadline_ticks{0};
+  // When set, Decide for player `gated_unum` notifies `gate_entered` (once)
+  // and blocks until `gate` is notified: a decision stuck in a strategy.
+  int gated_unum = 0;
+  absl::Notification* gate_entered = nullptr;
+  absl::Notification* gate = nullptr;
 };
 
 class FakeWorldModel final : public WorldModel {
@@ -54,8 +63,13 @@ class FakeStrategy final : public Strategy {
   explicit FakeStrategy(FakeCounters* counters) : counters_(counters) {}
   std::string name() const override { return "fake"; }
   PlayerCommands Decide(const WorldState& world, const MatchParams& /*params*/,
-                        const DecisionBudget& /*budget*/, DecisionStats* /*stats*/) override {
+                        const DecisionBudget& budget, DecisionStats* /*stats*/) override {
     counters_->decides.fetch_add(1);
+    counters_->last_deadline_ticks.store(budget.deadline.time_since_epoch().count());
+    if (counters_->gate != nullptr && world.self.unum == counters_->gated_unum) {
+      if (!counters_->gate_entered->HasBeenNotified()) counters_->gate_entered->Notify();
+      counters_->gate->WaitForNotification();
+    }
     PlayerCommands commands;
     commands.body = DashCmd{static_cast<double>(world.cycle), 0.0};
     return commands;

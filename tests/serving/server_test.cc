@@ -133,8 +133,15 @@ class BrainServerTest : public ::testing::Test {
     channel_ = Connect(server_->address());
   }
 
-  void TearDown() override { server_.reset(); }
+  void TearDown() override {
+    // A failed gated test must not leave a worker blocked in the strategy.
+    if (!gate_release_.HasBeenNotified()) gate_release_.Notify();
+    server_.reset();
+  }
 
+  // Declared before the counters that point at them (outlive the server).
+  absl::Notification gate_entered_;
+  absl::Notification gate_release_;
   FakeCounters counters_;
   std::unique_ptr<BrainServer> server_;
   std::shared_ptr<grpc::Channel> channel_;
@@ -406,6 +413,38 @@ TEST_F(BrainServerTest, ManySessionsFromTwoMatchesAreAllAnswered) {
   EXPECT_EQ(answered.load(), 44 * kDecisions);
   EXPECT_EQ(server_->registry().size(), 44u);
   EXPECT_EQ(counters_.world_models_made.load(), 44);
+}
+
+TEST_F(BrainServerTest, StuckDecisionDoesNotStallOtherStreams) {
+  absl::Notification& entered = gate_entered_;
+  absl::Notification& release = gate_release_;
+  counters_.gated_unum = 11;
+  counters_.gate_entered = &entered;
+  counters_.gate = &release;
+
+  PlayerClient stuck(channel_);
+  ASSERT_TRUE(stuck.Hello(MakeHello("m1", "Alpha", 11)).has_value());
+  for (int i = 1; i <= 10; ++i) {  // one in the strategy, the rest queued or unread
+    ASSERT_TRUE(stuck.SendDecision(PlayerClient::Request(static_cast<uint64_t>(i), i)));
+  }
+  entered.WaitForNotification();
+
+  PlayerClient other(channel_);
+  ASSERT_TRUE(other.Hello(MakeHello("m1", "Alpha", 5)).has_value());
+  for (int i = 1; i <= 5; ++i) {
+    std::optional<pb::Decision> decision = other.Decide(static_cast<uint64_t>(i), i);
+    ASSERT_TRUE(decision.has_value());
+    EXPECT_EQ(decision->sequence(), static_cast<uint64_t>(i));
+  }
+
+  release.Notify();
+  for (int i = 1; i <= 10; ++i) {
+    std::optional<pb::BrainMessage> reply = stuck.Read();
+    ASSERT_TRUE(reply.has_value() && reply->has_decision());
+    EXPECT_EQ(reply->decision().sequence(), static_cast<uint64_t>(i));
+  }
+  EXPECT_TRUE(stuck.Close().ok());
+  EXPECT_TRUE(other.Close().ok());
 }
 
 TEST_F(BrainServerTest, ShutdownEndsOpenStreams) {

@@ -181,14 +181,23 @@ TEST_F(SessionRegistryTest, DecideRunsTheModelsAndFillsTheDecision) {
   EXPECT_EQ(first->cycle(), 123);
   EXPECT_EQ(first->commands().body().dash().power(), 123.0);
   EXPECT_GE(first->timings().total_us(), first->timings().decide_us());
+
+  // The strategy's deadline: received + min(deadline_ms, cap) - margin.
+  const auto received = SteadyClock::now();
+  DecisionTimingOptions timing;
+  request = Request(41, 123);
+  request.set_deadline_ms(30);
+  ASSERT_TRUE(attached->session->Decide(attached->token, request, received, timing).ok());
+  EXPECT_EQ(counters_.last_deadline_ticks.load(),
+            DecisionDeadline(received, 30, timing).time_since_epoch().count());
   EXPECT_EQ(counters_.commands_sent.load(), 0);  // no previous_sent yet
 
   request = Request(42, 124);
   *request.mutable_previous_sent() = first->commands();
   ASSERT_TRUE(attached->session->Decide(attached->token, request, SteadyClock::now(), {}).ok());
   EXPECT_EQ(counters_.commands_sent.load(), 1);
-  EXPECT_EQ(counters_.updates.load(), 2);
-  EXPECT_EQ(attached->session->decisions(), 2u);
+  EXPECT_EQ(counters_.updates.load(), 3);
+  EXPECT_EQ(attached->session->decisions(), 3u);
 }
 
 TEST(DecisionDeadlineTest, CappedAndMargined) {
