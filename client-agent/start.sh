@@ -105,12 +105,13 @@ cleanup() {
   rm -rf "$WORK_DIR"
 }
 
-on_signal() {
+on_signal() {  # on_signal EXIT_CODE
   trap - INT TERM
   cleanup
-  exit 130
+  exit "$1"
 }
-trap on_signal INT TERM
+trap 'on_signal 130' INT
+trap 'on_signal 143' TERM
 
 # A local brain unless one was given.
 if [ -z "$BRAIN" ]; then
@@ -128,6 +129,7 @@ if [ -z "$BRAIN" ]; then
     exit 1
   fi
   BRAIN="127.0.0.1:$(tr -d '[:space:]' <"$WORK_DIR/brain.port")"
+  echo "start.sh: started ss2d-brain (pid $BRAIN_PID) on $BRAIN"
 fi
 
 start_player() {  # start_player INDEX [--goalie]

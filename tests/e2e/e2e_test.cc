@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <memory>
 #include <regex>
@@ -370,6 +371,110 @@ TEST_F(E2eTest, StartScriptWithoutServerSaysSoAndExitsNonZero) {
   EXPECT_NE(err.find("no rcssserver answered at 127.0.0.1:" + std::to_string(port)),
             std::string::npos)
       << err;
+}
+
+// The pid of the local brain that start.sh reports on stdout, 0 if none.
+pid_t StartedBrainPid(const std::string& out) {
+  const std::regex pattern("started ss2d-brain \\(pid ([0-9]+)\\)");
+  std::smatch match;
+  if (!std::regex_search(out, match, pattern)) return 0;
+  return static_cast<pid_t>(std::atol(match[1].str().c_str()));
+}
+
+// Gone, or a zombie nobody reaped yet.
+bool ProcessGone(pid_t pid) {
+  if (kill(pid, 0) != 0) return true;
+  const std::string stat = ReadFile("/proc/" + std::to_string(pid) + "/stat");
+  const size_t paren = stat.rfind(')');
+  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] == 'Z';
+}
+
+std::unique_ptr<ChildProcess> StartScript(const std::string& dir, int port,
+                                          std::vector<std::string> extra) {
+  setenv("SS2D_BIN_DIR", kBin.c_str(), 1);  // the binaries of this build
+  std::vector<std::string> argv = {
+      "/bin/bash", std::string(SS2D_SOURCE_DIR) + "/client-agent/start.sh",
+      "-h",        "127.0.0.1",
+      "-p",        std::to_string(port),
+      "-t",        "E2E"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  auto start = ChildProcess::Spawn(argv, dir + "/start.out", dir + "/start.err");
+  EXPECT_TRUE(start.ok()) << start.status();
+  return start.ok() ? std::move(*start) : nullptr;
+}
+
+TEST_F(E2eTest, StartScriptRunsATeamGoalieFirstWithItsOwnBrain) {
+  constexpr int kPlayers = 3;
+  auto transcript = LoadTranscript(kData + "/player_v18.txt");
+  ASSERT_TRUE(transcript.ok()) << transcript.status();
+  const int thinks = CountThinks(*transcript);
+  FakeServerOptions options;
+  options.players = kPlayers;
+  options.cycle_pause_ms = 5;
+  auto server = FakeRcssserver::Start(*transcript, options);
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto start = StartScript(dir_, (*server)->port(),
+                           {"-n", std::to_string(kPlayers), "--match-id", "e2e-team", "--stats-dir",
+                            dir_ + "/stats", "--", "--decision_deadline_ms=200"});
+  ASSERT_NE(start, nullptr);
+  (*server)->Wait();
+  const std::optional<int> code = start->WaitFor(20000);
+  const std::string err = ReadFile(dir_ + "/start.err");
+  const std::string out = ReadFile(dir_ + "/start.out");
+  ASSERT_TRUE(code.has_value()) << err;
+  EXPECT_EQ(*code, 0) << err;
+
+  for (int k = 0; k < kPlayers; ++k) {
+    SCOPED_TRACE("player " + std::to_string(k + 1));
+    const FakeServerResult& result = (*server)->result(static_cast<size_t>(k));
+    ASSERT_TRUE(result.error.empty()) << result.error;
+    // The goalie connects first.
+    EXPECT_EQ(result.init, k == 0 ? "(init E2E (version 18) (goalie))" : "(init E2E (version 18))");
+    EXPECT_EQ(static_cast<int>(result.points.size()), thinks);
+    ExpectAllAnswered(result, /*synch=*/true, err);
+    EXPECT_TRUE(result.got_bye);
+    const std::string stats = ReadFile(dir_ + "/stats/E2E-" + std::to_string(k + 1) + ".json");
+    EXPECT_EQ(StatValue(stats, "decisions"), thinks) << stats;
+    EXPECT_GT(StatValue(stats, "brain_decisions"), thinks / 2) << stats << err;
+  }
+  // Its own brain ran, and was stopped when the players ended.
+  const pid_t brain = StartedBrainPid(out);
+  ASSERT_GT(brain, 0) << out;
+  EXPECT_TRUE(ProcessGone(brain));
+}
+
+TEST_F(E2eTest, StartScriptStopsAllItsChildrenOnSigterm) {
+  constexpr int kPlayers = 2;
+  auto transcript = LoadTranscript(kData + "/player_v18_vs_helios.txt");
+  ASSERT_TRUE(transcript.ok()) << transcript.status();
+  const int thinks = CountThinks(*transcript);
+  std::atomic<pid_t> script_pid{0};
+  FakeServerOptions options;
+  options.players = kPlayers;
+  options.cycle_pause_ms = 20;
+  options.after_think = [&](int index) {
+    if (index == 20 && script_pid.load() > 0) kill(script_pid.load(), SIGTERM);
+  };
+  auto server = FakeRcssserver::Start(*transcript, options);
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto start = StartScript(dir_, (*server)->port(), {"-n", std::to_string(kPlayers)});
+  ASSERT_NE(start, nullptr);
+  script_pid.store(start->pid());
+  const std::optional<int> code = start->WaitFor(20000);
+  (*server)->Wait();
+  const std::string err = ReadFile(dir_ + "/start.err");
+  ASSERT_TRUE(code.has_value()) << err;
+  EXPECT_EQ(*code, 143) << err;
+  for (int k = 0; k < kPlayers; ++k) {
+    const FakeServerResult& result = (*server)->result(static_cast<size_t>(k));
+    ASSERT_TRUE(result.error.empty()) << result.error;
+    // The player said bye when it was stopped, long before the transcript ended.
+    EXPECT_TRUE(result.got_bye) << "player " << k + 1;
+    EXPECT_LT(static_cast<int>(result.points.size()), thinks) << "player " << k + 1;
+  }
+  const pid_t brain = StartedBrainPid(ReadFile(dir_ + "/start.out"));
+  ASSERT_GT(brain, 0);
+  EXPECT_TRUE(ProcessGone(brain));
 }
 
 }  // namespace

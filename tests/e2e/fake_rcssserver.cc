@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <fstream>
@@ -142,7 +143,9 @@ FakeRcssserver::FakeRcssserver(int init_fd, int port, Transcript transcript,
     : init_fd_(init_fd),
       port_(port),
       transcript_(std::move(transcript)),
-      options_(std::move(options)) {}
+      options_(std::move(options)) {
+  results_.resize(static_cast<size_t>(std::max(1, options_.players)));
+}
 
 FakeRcssserver::~FakeRcssserver() {
   Wait();
@@ -154,11 +157,24 @@ void FakeRcssserver::Wait() {
 }
 
 void FakeRcssserver::Run() {
-  std::optional<Received> init = ReceiveOne(init_fd_, options_.init_timeout_ms);
-  if (!init) {
-    result_.error = "no init received";
-    return;
+  std::vector<std::thread> players;
+  for (size_t k = 0; k < results_.size(); ++k) {
+    std::optional<Received> init = ReceiveOne(init_fd_, options_.init_timeout_ms);
+    if (!init) {
+      for (size_t j = k; j < results_.size(); ++j) results_[j].error = "no init received";
+      break;
+    }
+    players.emplace_back([this, k, init = *init] { ServePlayer(k, init.from, init.text); });
   }
+  for (std::thread& t : players) t.join();
+  // Anything sent to the init port after the inits is a protocol error.
+  while (ReceiveOne(init_fd_, 0)) ++results_[0].sent_to_init_port_after_init;
+}
+
+void FakeRcssserver::ServePlayer(size_t k, const sockaddr_in& from, const std::string& text) {
+  FakeServerResult& result_ = results_[k];
+  Received init_message{text, from};
+  const Received* init = &init_message;
   result_.got_init = true;
   result_.init = init->text;
   int dedicated_port = 0;
@@ -167,7 +183,7 @@ void FakeRcssserver::Run() {
     result_.error = "cannot open the dedicated socket";
     return;
   }
-  if (connect(fd, reinterpret_cast<sockaddr*>(&init->from), sizeof(init->from)) != 0) {
+  if (connect(fd, reinterpret_cast<const sockaddr*>(&init->from), sizeof(init->from)) != 0) {
     result_.error = "cannot connect the dedicated socket";
     close(fd);
     return;
@@ -175,22 +191,33 @@ void FakeRcssserver::Run() {
   // The init reply and the parameters, from the new port.
   size_t i = 0;
   while (i < transcript_.datagrams.size() && IsParam(transcript_.datagrams[i])) {
-    const std::string& d = transcript_.datagrams[i];
+    std::string d = transcript_.datagrams[i];
+    char side = 'l';
+    int unum = 0;
+    char mode[64] = {0};
+    if (i == 0 && std::sscanf(d.c_str(), "(init %c %d %63[a-z_])", &side, &unum, mode) == 3) {
+      // Uniform numbers in connection order, as rcssserver assigns them.
+      d = std::string("(init ") + side + " " + std::to_string(k + 1) + " " + mode + ")";
+    }
     send(fd, d.c_str(), d.size() + 1, 0);
     ++i;
   }
-  first_after_params_ = i;
+  const size_t first_after_params = i;
   std::this_thread::sleep_for(std::chrono::milliseconds(options_.params_pause_ms));
   if (options_.synch) {
-    RunSynch(fd);
+    RunSynch(fd, k, first_after_params, result_);
   } else {
-    RunRealTime(fd);
+    RunRealTime(fd, first_after_params, result_);
   }
   // The end of the match.
   int last_time = 0;
   for (const std::string& d : transcript_.datagrams) {
     const int t = SensationTime(d);
     if (t >= 0) last_time = t;
+  }
+  if (result_.got_bye) {
+    close(fd);
+    return;
   }
   const std::string time_up = "(hear " + std::to_string(last_time + 1) + " referee time_up)";
   if (options_.send_time_up) send(fd, time_up.c_str(), time_up.size() + 1, 0);
@@ -204,13 +231,16 @@ void FakeRcssserver::Run() {
       result_.after_time_up.push_back(r->text);
     }
   }
-  // Anything sent to the init port after the init is a protocol error.
-  while (ReceiveOne(init_fd_, 0)) ++result_.sent_to_init_port_after_init;
   close(fd);
 }
 
-void FakeRcssserver::RunSynch(int fd) {
+void FakeRcssserver::RunSynch(int fd, size_t k, size_t first_after_params,
+                              FakeServerResult& result_) {
   auto file = [&](const std::string& text) {
+    if (text.find("(bye)") != std::string::npos) {
+      result_.got_bye = true;  // the player left: the replay ends
+      return;
+    }
     if (result_.points.empty()) {
       result_.before_first_point.push_back(text);
     } else {
@@ -219,9 +249,10 @@ void FakeRcssserver::RunSynch(int fd) {
     }
   };
   int think_index = 0;
-  for (size_t i = first_after_params_; i < transcript_.datagrams.size(); ++i) {
+  for (size_t i = first_after_params; i < transcript_.datagrams.size(); ++i) {
     // Whatever arrived meanwhile belongs to the previous point.
     while (std::optional<Received> r = ReceiveOne(fd, 0)) file(r->text);
+    if (result_.got_bye) return;
     const std::string& d = transcript_.datagrams[i];
     send(fd, d.c_str(), d.size() + 1, 0);
     if (d != "(think)") continue;
@@ -229,10 +260,10 @@ void FakeRcssserver::RunSynch(int fd) {
     point.trigger = "(think)";
     result_.points.push_back(point);
     const auto until = Clock::now() + std::chrono::milliseconds(options_.think_timeout_ms);
-    while (!result_.points.back().done && Clock::now() < until) {
+    while (!result_.points.back().done && !result_.got_bye && Clock::now() < until) {
       if (std::optional<Received> r = ReceiveOne(fd, MsUntil(until))) file(r->text);
     }
-    if (options_.after_think) options_.after_think(think_index);
+    if (options_.after_think && k == 0) options_.after_think(think_index);
     ++think_index;
     if (options_.cycle_pause_ms > 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(options_.cycle_pause_ms));
@@ -242,7 +273,7 @@ void FakeRcssserver::RunSynch(int fd) {
   while (std::optional<Received> r = ReceiveOne(fd, 50)) file(r->text);
 }
 
-void FakeRcssserver::RunRealTime(int fd) {
+void FakeRcssserver::RunRealTime(int fd, size_t first_after_params, FakeServerResult& result_) {
   auto file = [&](const std::string& text) {
     if (result_.points.empty()) {
       result_.before_first_point.push_back(text);
@@ -252,8 +283,8 @@ void FakeRcssserver::RunRealTime(int fd) {
     }
   };
   const auto start = Clock::now();
-  const double base = transcript_.times[first_after_params_];
-  for (size_t i = first_after_params_; i < transcript_.datagrams.size(); ++i) {
+  const double base = transcript_.times[first_after_params];
+  for (size_t i = first_after_params; i < transcript_.datagrams.size(); ++i) {
     const auto when = start + std::chrono::microseconds(
                                   static_cast<int64_t>((transcript_.times[i] - base) * 1e6));
     while (Clock::now() < when) {

@@ -17,6 +17,8 @@
 #ifndef SS2D_TESTS_E2E_FAKE_RCSSSERVER_H_
 #define SS2D_TESTS_E2E_FAKE_RCSSSERVER_H_
 
+#include <netinet/in.h>
+
 #include <functional>
 #include <memory>
 #include <string>
@@ -40,6 +42,9 @@ absl::StatusOr<Transcript> LoadAnnotatedPlayerStream(const std::string& path);
 
 struct FakeServerOptions {
   bool synch = true;
+  // How many players to accept on the init port (each gets its own
+  // dedicated port and replay thread; unums 1..players in connection order).
+  int players = 1;
   int think_timeout_ms = 1250;
   int init_timeout_ms = 10000;
   // Pause after the init parameters (gives the proxy time to reach its brain).
@@ -78,20 +83,20 @@ class FakeRcssserver {
   ~FakeRcssserver();
   int port() const { return port_; }
   void Wait();
-  const FakeServerResult& result() const { return result_; }
+  const FakeServerResult& result(size_t player = 0) const { return results_[player]; }
 
  private:
   FakeRcssserver(int init_fd, int port, Transcript transcript, FakeServerOptions options);
   void Run();
-  void RunSynch(int fd);
-  void RunRealTime(int fd);
+  void ServePlayer(size_t k, const sockaddr_in& from, const std::string& init);
+  void RunSynch(int fd, size_t k, size_t first_after_params, FakeServerResult& result);
+  void RunRealTime(int fd, size_t first_after_params, FakeServerResult& result);
 
   int init_fd_;
   int port_;
   Transcript transcript_;
   FakeServerOptions options_;
-  FakeServerResult result_;
-  size_t first_after_params_ = 0;
+  std::vector<FakeServerResult> results_;
   std::thread thread_;
 };
 
