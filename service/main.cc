@@ -19,6 +19,7 @@
 ABSL_FLAG(std::string, listen, "127.0.0.1:50051", "host:port to serve on; port 0 picks a free one");
 ABSL_FLAG(int, workers, 0, "decision worker threads; 0 = one per hardware thread");
 ABSL_FLAG(int, max_sessions, 1024, "most player sessions alive at once");
+ABSL_FLAG(int64_t, max_streams, 4096, "most streams open at once (with or without a session)");
 ABSL_FLAG(int, max_message_bytes, 4 * 1024 * 1024,
           "largest accepted message; larger ones fail with RESOURCE_EXHAUSTED");
 ABSL_FLAG(std::string, port_file, "", "if set, the bound port is written to this file");
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
   options.registry.max_sessions =
       static_cast<size_t>(std::max(1, absl::GetFlag(FLAGS_max_sessions)));
   options.registry.idle_timeout = absl::GetFlag(FLAGS_idle_timeout);
+  options.service.max_open_streams = absl::GetFlag(FLAGS_max_streams);
   options.service.timing.max_budget = absl::GetFlag(FLAGS_max_decision_time);
 
   absl::StatusOr<std::unique_ptr<ss2d::serving::BrainServer>> server =

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "absl/base/thread_annotations.h"
+#include "absl/strings/str_cat.h"
 #include "absl/synchronization/mutex.h"
 
 namespace ss2d::serving {
@@ -31,10 +32,14 @@ grpc::Status ToGrpcStatus(const absl::Status& status) {
 class BrainService::Stream final
     : public grpc::ServerBidiReactor<pb::AgentMessage, pb::BrainMessage> {
  public:
-  Stream(BrainService* service, std::string peer)
+  // A non-OK `reject` ends the stream at once with that status.
+  Stream(BrainService* service, std::string peer, const absl::Status& reject)
       : service_(service), peer_(std::move(peer)), validator_(service->options_.limits) {
-    service_->open_streams_.fetch_add(1);
-    Pump();  // starts the first read
+    if (!reject.ok()) {
+      absl::MutexLock lock(&mu_);
+      FailLocked(reject);
+    }
+    Pump();  // starts the first read (or finishes)
   }
 
   void OnReadDone(bool ok) override {
@@ -285,7 +290,14 @@ BrainService::BrainService(Options options, SessionRegistry* registry, Executor*
 
 grpc::ServerBidiReactor<pb::AgentMessage, pb::BrainMessage>* BrainService::Play(
     grpc::CallbackServerContext* context) {
-  return new Stream(this, context->peer());
+  // Counted here, released by ~Stream.
+  const int64_t open = open_streams_.fetch_add(1) + 1;
+  absl::Status reject;
+  if (open > options_.max_open_streams) {
+    reject = absl::ResourceExhaustedError(absl::StrCat("too many open streams: ", open - 1,
+                                                       " of at most ", options_.max_open_streams));
+  }
+  return new Stream(this, context->peer(), reject);
 }
 
 }  // namespace ss2d::serving

@@ -50,6 +50,9 @@ class BrainService final : public brain::v1::PlayerSession::CallbackService {
     DecisionTimingOptions timing;
     // Validated messages a stream may read ahead of the one being handled.
     int max_queued_messages = 4;
+    // Streams open at once (with or without a session); more are refused
+    // with RESOURCE_EXHAUSTED.
+    int64_t max_open_streams = 4096;
     // One stderr line per stream that ends with an error (peer, session,
     // code, reason).
     bool log_stream_errors = true;

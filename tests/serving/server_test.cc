@@ -246,6 +246,21 @@ TEST_F(BrainServerTest, SessionLimitGivesResourceExhausted) {
   EXPECT_TRUE(b.Close().ok());
 }
 
+TEST_F(BrainServerTest, OpenStreamLimitGivesResourceExhausted) {
+  ServerOptions options;
+  options.service.max_open_streams = 1;
+  StartServer(options);
+  PlayerClient first(channel_);
+  ASSERT_TRUE(first.Hello(MakeHello("m", "T", 1)).has_value());  // the stream is open now
+  PlayerClient second(channel_);
+  EXPECT_FALSE(second.Hello(MakeHello("m", "T", 2)).has_value());
+  grpc::Status status = second.Drain();
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  EXPECT_THAT(status.error_message(), HasSubstr("too many open streams"));
+  EXPECT_TRUE(first.Decide(1, 1).has_value());
+  EXPECT_TRUE(first.Close().ok());
+}
+
 // One hostile stream: what it sends, and how it must end.
 struct HostileCase {
   std::string name;
