@@ -325,6 +325,63 @@ TEST_F(E2eTest, AgentExitsWhenTheServerGoesSilent) {
   EXPECT_EQ(StatValue(ReadFile(dir_ + "/agent_stats.json"), "decisions"), CountThinks(*transcript));
 }
 
+TEST_F(E2eTest, ResumedHelloCarriesThePlayerTypeChangesSeenSince) {
+  // The brain refuses request 60 (after the transcript's change_player_type
+  // messages): the stream ends, the agent reconnects and resends its Hello.
+  FakeBrain brain(0, 0, /*fail_at_request=*/60);
+  auto transcript = LoadTranscript(kData + "/player_v18_vs_helios.txt");
+  ASSERT_TRUE(transcript.ok()) << transcript.status();
+  const int thinks = CountThinks(*transcript);
+  const int changes = static_cast<int>(
+      std::count_if(transcript->datagrams.begin(), transcript->datagrams.end(),
+                    [](const std::string& d) { return d.rfind("(change_player_type", 0) == 0; }));
+  ASSERT_GT(changes, 0);
+  FakeServerOptions options;
+  options.cycle_pause_ms = 10;
+  auto server = FakeRcssserver::Start(*transcript, options);
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto agent = StartAgent(dir_, (*server)->port(), brain.port(), {"--decision_deadline_ms=200"});
+  ASSERT_NE(agent, nullptr);
+  (*server)->Wait();
+  const std::optional<int> code = agent->WaitFor(10000);
+  const std::string log = ReadFile(dir_ + "/agent.err");
+  ASSERT_TRUE(code.has_value()) << log;
+  EXPECT_EQ(*code, 0) << log;
+  ExpectAllAnswered((*server)->result(), /*synch=*/true, log);
+
+  const std::vector<brain::v1::Hello> hellos = brain.hellos();
+  ASSERT_GE(hellos.size(), 2u) << log;
+  EXPECT_EQ(hellos.front().init().changes_size(), 0);
+  EXPECT_EQ(hellos.back().init().changes_size(), changes);
+  EXPECT_EQ(hellos.back().unum(), hellos.front().unum());
+  EXPECT_EQ(hellos.back().init().player_types_size(), 18);
+  EXPECT_EQ(brain.sequence_errors(), 0);
+  const std::string stats = ReadFile(dir_ + "/agent_stats.json");
+  EXPECT_EQ(StatValue(stats, "decisions"), thinks) << stats;
+  EXPECT_GE(StatValue(stats, "reconnects"), 1) << stats;
+  EXPECT_GT(StatValue(stats, "brain_decisions_after_reconnect"), 0) << stats;
+}
+
+TEST_F(E2eTest, ReconnectFlagSendsReconnectAndKeepsTheUnum) {
+  FakeBrain brain(0, 0);
+  auto transcript = LoadTranscript(kData + "/player_v18.txt");
+  ASSERT_TRUE(transcript.ok()) << transcript.status();
+  auto server = FakeRcssserver::Start(*transcript, FakeServerOptions());
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto agent = StartAgent(dir_, (*server)->port(), brain.port(),
+                          {"--reconnect", "--unum_hint=5", "--decision_deadline_ms=200"});
+  ASSERT_NE(agent, nullptr);
+  (*server)->Wait();
+  const std::optional<int> code = agent->WaitFor(10000);
+  const std::string log = ReadFile(dir_ + "/agent.err");
+  ASSERT_TRUE(code.has_value()) << log;
+  EXPECT_EQ(*code, 0) << log;
+  EXPECT_EQ((*server)->result().init, "(reconnect E2E 5)");
+  ExpectAllAnswered((*server)->result(), /*synch=*/true, log);
+  EXPECT_EQ(brain.hello().unum(), 5);
+  EXPECT_TRUE(brain.hello().init().init().reconnect());
+}
+
 // A UDP port on 127.0.0.1 where nobody answers.
 int SilentPort(int* fd) {
   *fd = socket(AF_INET, SOCK_DGRAM, 0);

@@ -8,7 +8,8 @@ namespace ss2d::e2e {
 using brain::v1::AgentMessage;
 using brain::v1::BrainMessage;
 
-FakeBrain::FakeBrain(int late_every, int late_ms) : late_every_(late_every), late_ms_(late_ms) {
+FakeBrain::FakeBrain(int late_every, int late_ms, int fail_at_request)
+    : late_every_(late_every), late_ms_(late_ms), fail_at_request_(fail_at_request) {
   grpc::ServerBuilder builder;
   builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port_);
   builder.RegisterService(this);
@@ -26,7 +27,7 @@ grpc::Status FakeBrain::Play(grpc::ServerContext* /*context*/,
   while (stream->Read(&message)) {
     if (message.has_hello()) {
       std::lock_guard<std::mutex> lock(mu_);
-      hello_ = message.hello();
+      hellos_.push_back(message.hello());
       expected = 1;
       BrainMessage ack;
       ack.mutable_hello_ack()->set_session_id("fake");
@@ -45,6 +46,9 @@ grpc::Status FakeBrain::Play(grpc::ServerContext* /*context*/,
       ++requests_;
       if (sequence != expected) ++sequence_errors_;
       expected = sequence + 1;
+      if (requests_ == fail_at_request_) {
+        return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "fake brain: refused on purpose");
+      }
     }
     if (late_every_ > 0 && sequence % static_cast<uint64_t>(late_every_) == 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(late_ms_));
@@ -62,7 +66,12 @@ grpc::Status FakeBrain::Play(grpc::ServerContext* /*context*/,
 
 brain::v1::Hello FakeBrain::hello() const {
   std::lock_guard<std::mutex> lock(mu_);
-  return hello_;
+  return hellos_.empty() ? brain::v1::Hello() : hellos_.back();
+}
+
+std::vector<brain::v1::Hello> FakeBrain::hellos() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return hellos_;
 }
 
 int FakeBrain::requests() const {

@@ -198,6 +198,8 @@ void FakeRcssserver::ServePlayer(size_t k, const sockaddr_in& from, const std::s
     if (i == 0 && std::sscanf(d.c_str(), "(init %c %d %63[a-z_])", &side, &unum, mode) == 3) {
       // Uniform numbers in connection order, as rcssserver assigns them.
       d = std::string("(init ") + side + " " + std::to_string(k + 1) + " " + mode + ")";
+      // A reconnect gets rcssserver's reconnect reply (the unum is kept).
+      if (StartsWith(text, "(reconnect")) d = std::string("(reconnect ") + side + " " + mode + ")";
     }
     send(fd, d.c_str(), d.size() + 1, 0);
     ++i;
