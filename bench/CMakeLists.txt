@@ -4,3 +4,8 @@
 add_executable(ss2d_bench_physics physics_bench.cc)
 target_compile_options(ss2d_bench_physics PRIVATE ${SS2D_WARNINGS})
 target_link_libraries(ss2d_bench_physics PRIVATE benchmark::benchmark ss2d_physics)
+
+# chain: action-chain search nodes/ms and decision time at 500 / 2000 nodes
+add_executable(ss2d_bench_chain chain_bench.cc)
+target_compile_options(ss2d_bench_chain PRIVATE ${SS2D_WARNINGS})
+target_link_libraries(ss2d_bench_chain PRIVATE benchmark::benchmark ss2d_chain)

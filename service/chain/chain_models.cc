@@ -5,9 +5,9 @@
 namespace ss2d::chain {
 namespace {
 
-InterceptEstimator::Options EstimatorOptions() {
+InterceptEstimator::Options EstimatorOptions(int max_cycles) {
   InterceptEstimator::Options o;
-  o.max_cycles = ChainModels::kMaxCycles;
+  o.max_cycles = max_cycles;
   return o;
 }
 
@@ -40,9 +40,17 @@ TypeModels::TypeModels(const ServerParam& sp, const PlayerType& t)
 }
 
 ChainModels::ChainModels(const MatchParams& params)
-    : params_(WithTypes(params)), ball_(params_.server), intercept_(params_, EstimatorOptions()) {
+    : params_(WithTypes(params)), ball_(params_.server) {
+  bounded_.reserve(static_cast<size_t>(kMaxCycles) + 1);
+  for (int h = 0; h <= kMaxCycles; ++h) {
+    bounded_.push_back(std::make_unique<InterceptEstimator>(params_, EstimatorOptions(h)));
+  }
   types_.reserve(params_.types.size());
   for (const PlayerType& t : params_.types) types_.emplace_back(params_.server, t);
+}
+
+const InterceptEstimator& ChainModels::intercept(int horizon) const {
+  return *bounded_[static_cast<size_t>(std::clamp(horizon, 0, kMaxCycles))];
 }
 
 const TypeModels& ChainModels::type(int type_id) const {

@@ -1,8 +1,8 @@
 // ChainModels: the physics models the chain-action search uses, built once
 // per match from its MatchParams.
 //
-// Bundles the ball model, an InterceptEstimator (with a look-ahead long
-// enough for passes), and per player type a PlayerModel, KickModel,
+// Bundles the ball model, InterceptEstimators (one per look-ahead up to
+// one long enough for passes), and per player type a PlayerModel, KickModel,
 // KickPlanner, a forward dash-reach table and the speed a typical one-step
 // kick gives. Immutable after construction; safe to share between threads
 // and between sessions of the same match.
@@ -10,6 +10,7 @@
 #define SS2D_SERVICE_CHAIN_CHAIN_MODELS_H_
 
 #include <cstddef>  // before match_params.h, which uses size_t without it
+#include <memory>
 #include <vector>
 
 #include "service/params/match_params.h"
@@ -50,14 +51,19 @@ class ChainModels {
   const ServerParam& server() const { return params_.server; }
   const MatchParams& params() const { return params_; }
   const BallModel& ball() const { return ball_; }
-  const InterceptEstimator& intercept() const { return intercept_; }
+  const InterceptEstimator& intercept() const { return *bounded_.back(); }
+  // An estimator that looks at most `horizon` cycles ahead (clamped to
+  // 0..kMaxCycles): a reach check only needs "by cycle h or not", and the
+  // estimator's cost grows with its look-ahead.
+  const InterceptEstimator& intercept(int horizon) const;
   // The models of type `type_id`; the default type when unknown.
   const TypeModels& type(int type_id) const;
 
  private:
   MatchParams params_;
   BallModel ball_;
-  InterceptEstimator intercept_;
+  // bounded_[h] looks h cycles ahead.
+  std::vector<std::unique_ptr<InterceptEstimator>> bounded_;
   std::vector<TypeModels> types_;
 };
 

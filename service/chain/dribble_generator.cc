@@ -10,9 +10,6 @@ namespace ss2d::chain {
 namespace {
 
 constexpr int kMaxDash = 32;
-// Cycles beyond the rejection horizon over which the opponents' reach is
-// still measured, for the safety estimate.
-constexpr int kSafetyWindow = 6;
 
 }  // namespace
 
@@ -25,6 +22,7 @@ DribbleGenerator::DribbleGenerator(const ChainModels& models, const Options& opt
   options_.min_dash = std::clamp(options_.min_dash, 1, options_.max_dash);
   options_.dash_step = std::max(1, options_.dash_step);
   options_.directions = std::max(1, options_.directions);
+  options_.deep_directions = std::max(1, options_.deep_directions);
 }
 
 void DribbleGenerator::Generate(const PredictState& state, int depth,
@@ -45,8 +43,9 @@ void DribbleGenerator::Generate(const PredictState& state, int depth,
   const BodyKinematics after_kick = body.Step({h->pos, h->vel, h->body});
   std::array<Vector2D, kMaxDash + 1> pos{};
 
-  for (int k = 0; k < options_.directions; ++k) {
-    const double rel = NormalizeAngle(360.0 * k / options_.directions);
+  const int directions = state.exact ? options_.directions : options_.deep_directions;
+  for (int k = 0; k < directions; ++k) {
+    const double rel = NormalizeAngle(360.0 * k / directions);
     const double dir = NormalizeAngle(h->body + rel);
     const int turns =
         std::abs(rel) < 1e-9 ? 0 : body.TurnCycles(std::abs(rel), after_kick.vel.Length());

@@ -30,6 +30,9 @@ class DribbleGenerator : public ActionGenerator {
     // Dash directions evenly spread around the body (Cyrus paper: 30 deg
     // steps; HB 16, CT 32).
     int directions = 12;
+    // In predicted (non-root) states, where the holder's body is only
+    // guessed, a coarser set keeps the per-node cost low (ours).
+    int deep_directions = 8;
     // Dash counts tried per direction, longest first (HB 4..2; CT up to
     // 7 and more in open areas).
     int max_dash = 8;

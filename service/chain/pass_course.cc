@@ -34,7 +34,12 @@ bool CheckPassCourse(const ChainModels& models, const PredictState& state, const
     const int horizon = step + kicks - 1 + req.opponent_margin;
     const OpponentReach reach =
         FirstOpponentReach(models, state, {start, unit * speed}, horizon + req.safety_window);
-    if (reach.cycles <= horizon) continue;
+    if (reach.cycles <= horizon) {
+      // A slower ball with no fewer kicks only gives the opponents more
+      // time; stop unless a slower ball needs fewer kicks.
+      if (kicks == 1) break;
+      continue;
+    }
 
     CooperativeAction a;
     a.kind = req.kind;

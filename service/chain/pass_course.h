@@ -15,6 +15,7 @@
 #include "service/chain/chain_models.h"
 #include "service/chain/cooperative_action.h"
 #include "service/chain/predict_state.h"
+#include "service/chain/reach_check.h"
 
 namespace ss2d::chain {
 
@@ -30,7 +31,7 @@ struct PassCourseRequest {
   int opponent_margin = 0;
   // Cycles beyond the rejection horizon over which the opponents' reach is
   // still measured, for the safety estimate.
-  int safety_window = 6;
+  int safety_window = kSafetyWindow;
 };
 
 // True and *out filled when a step works. `kicker` holds the ball in

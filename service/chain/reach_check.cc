@@ -36,19 +36,39 @@ OpponentReach FirstOpponentReach(const ChainModels& models, const PredictState& 
   OpponentReach best;
   horizon = std::clamp(horizon, 0, ChainModels::kMaxCycles);
   const Vector2D end = models.ball().FuturePos(ball.pos, ball.vel, horizon);
+  const InterceptEstimator& estimator = models.intercept(horizon);
+  const double ball_decay = models.ball().decay();
   for (int i = 0; i < state.num_opponents; ++i) {
     const PlayerSnap& o = state.opponents[static_cast<size_t>(i)];
     const TypeModels& tm = models.type(o.type_id);
-    // Upper bound of how far the opponent gets in `horizon` cycles: the
-    // dash reach from rest plus its current drift.
     const double control = o.goalie ? std::max(tm.type.kickable_area, tm.type.max_catchable_dist)
                                     : tm.type.kickable_area;
-    const double drift = o.vel.Length() / std::max(1e-6, 1.0 - tm.type.player_decay);
+    const double pdecay = tm.type.player_decay;
+    // Coarse bound: the whole segment is out of the opponent's reach.
+    const double drift = o.vel.Length() / std::max(1e-6, 1.0 - pdecay);
     const double reach = tm.dash_reach[static_cast<size_t>(horizon)] + drift + control + 0.01;
     if (SegmentDist(o.pos, ball.pos, end) > reach) continue;
-    const InterceptResult r = models.intercept().Estimate(ToInterceptPlayer(o, false), ball);
-    if (r.cycles <= horizon && r.cycles < best.cycles) {
-      best.cycles = r.cycles;
+    // Fine bound, cycle by cycle without square roots: the estimator's own
+    // quick test (distance from the drift position minus the control
+    // radius beyond the dash reach of the cycles left).
+    const int frozen = o.tackling ? kTacklingFrozen : 0;
+    Vector2D bpos = ball.pos, bvel = ball.vel, ipos = o.pos, ivel = o.vel;
+    bool maybe = false;
+    for (int n = 0; n <= horizon && !maybe; ++n) {
+      if (n > 0) {
+        bpos += bvel;
+        bvel *= ball_decay;
+        ipos += ivel;
+        ivel *= pdecay;
+      }
+      const int avail = std::max(0, n - frozen);
+      const double r = control + tm.dash_reach[static_cast<size_t>(avail)] + 0.01;
+      maybe = bpos.SquaredDist(ipos) <= r * r;
+    }
+    if (!maybe) continue;
+    const InterceptResult res = estimator.Estimate(ToInterceptPlayer(o, false), ball);
+    if (res.cycles <= horizon && res.cycles < best.cycles) {
+      best.cycles = res.cycles;
       best.index = i;
     }
   }

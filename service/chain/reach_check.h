@@ -16,6 +16,11 @@
 
 namespace ss2d::chain {
 
+// Cycles beyond an action's rejection horizon over which the opponents'
+// reach is still measured, for its safety estimate (SafetyFromMargin(4)
+// is already ~0.97).
+inline constexpr int kSafetyWindow = 4;
+
 struct OpponentReach {
   // Cycles after the ball's release; InterceptResult::kNever when nobody
   // reaches it within the horizon.

@@ -6,12 +6,6 @@
 #include "service/chain/reach_check.h"
 
 namespace ss2d::chain {
-namespace {
-
-constexpr int kSafetyWindow = 6;
-
-}  // namespace
-
 ShootGenerator::ShootGenerator(const ChainModels& models) : ShootGenerator(models, Options()) {}
 
 ShootGenerator::ShootGenerator(const ChainModels& models, const Options& options)
