@@ -27,6 +27,9 @@ ABSL_FLAG(absl::Duration, idle_timeout, absl::Minutes(10),
           "sessions without a stream for this long are dropped");
 ABSL_FLAG(absl::Duration, max_decision_time, absl::Milliseconds(100),
           "cap on a decision's budget, whatever the request's deadline_ms");
+ABSL_FLAG(std::string, world_trace, "",
+          "if set, an existing directory: each session writes <team>_<unum>.jsonl there, one "
+          "world-model estimate per decision in server global coordinates");
 ABSL_FLAG(absl::Duration, shutdown_grace, absl::Seconds(2),
           "on SIGINT/SIGTERM, how long open streams get before they are cancelled");
 
@@ -52,8 +55,10 @@ int main(int argc, char** argv) {
   options.service.max_open_streams = absl::GetFlag(FLAGS_max_streams);
   options.service.timing.max_budget = absl::GetFlag(FLAGS_max_decision_time);
 
+  ss2d::serving::SessionFactories factories = ss2d::serving::DefaultSessionFactories();
+  factories.world_trace_dir = absl::GetFlag(FLAGS_world_trace);
   absl::StatusOr<std::unique_ptr<ss2d::serving::BrainServer>> server =
-      ss2d::serving::BrainServer::Start(options, ss2d::serving::DefaultSessionFactories());
+      ss2d::serving::BrainServer::Start(options, factories);
   if (!server.ok()) {
     std::fprintf(stderr, "ss2d-brain: %s\n", server.status().ToString().c_str());
     return 1;

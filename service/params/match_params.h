@@ -3,6 +3,7 @@
 #ifndef SS2D_SERVICE_PARAMS_MATCH_PARAMS_H_
 #define SS2D_SERVICE_PARAMS_MATCH_PARAMS_H_
 
+#include <cstddef>
 #include <vector>
 
 #include "service/params/player_type.h"

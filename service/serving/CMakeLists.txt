@@ -9,6 +9,6 @@ ss2d_library(ss2d_serving
     server.cc
     session.cc
     session_registry.cc
-  DEPS ss2d_world ss2d_behavior ss2d_proto ss2d_params
+  DEPS ss2d_world ss2d_perception ss2d_behavior ss2d_proto ss2d_params
     absl::flags absl::status absl::statusor absl::strings absl::synchronization absl::time
     absl::flat_hash_map absl::hash absl::any_invocable gRPC::grpc++ Threads::Threads)

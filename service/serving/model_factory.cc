@@ -2,15 +2,14 @@
 
 #include "service/behavior/baseline_strategy.h"
 #include "service/world/fullstate_world_model.h"
+#include "service/world/perception/perception_world_model.h"
 
 namespace ss2d::serving {
 
 absl::StatusOr<std::unique_ptr<WorldModel>> MakeWorldModelFor(const brain::v1::Hello& hello) {
-  if (!hello.use_fullstate()) {
-    // TODO: the perception model (service/world/perception) once it exists.
-    return MakeFullStateWorldModel();
-  }
-  return MakeFullStateWorldModel();
+  // Perception is the default; fullstate (ground truth) only when asked.
+  if (hello.use_fullstate()) return MakeFullStateWorldModel();
+  return MakePerceptionWorldModel();
 }
 
 absl::StatusOr<std::unique_ptr<Strategy>> MakeStrategyFor(const brain::v1::Hello& /*hello*/) {
@@ -18,6 +17,8 @@ absl::StatusOr<std::unique_ptr<Strategy>> MakeStrategyFor(const brain::v1::Hello
   return MakeBaselineStrategy();
 }
 
-SessionFactories DefaultSessionFactories() { return {&MakeWorldModelFor, &MakeStrategyFor}; }
+SessionFactories DefaultSessionFactories() {
+  return {&MakeWorldModelFor, &MakeStrategyFor, /*world_trace_dir=*/""};
+}
 
 }  // namespace ss2d::serving

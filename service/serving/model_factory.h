@@ -1,9 +1,8 @@
 // model_factory: the one place that picks a session's WorldModel and
 // Strategy from its Hello.
 //
-// World model: Hello.use_fullstate selects fullstate vs. perception; the
-// perception model is not written yet, so both get the fullstate model for
-// now (change MakeWorldModelFor when it lands). Strategy: Hello.strategy
+// World model: perception (service/world/perception) by default; the
+// fullstate model when Hello.use_fullstate is set. Strategy: Hello.strategy
 // names one; "" and unknown names get the baseline (HelloAck.strategy tells
 // the proxy which one it got). Stateless; thread-safe.
 #ifndef SS2D_SERVICE_SERVING_MODEL_FACTORY_H_

@@ -1,6 +1,7 @@
 #include "service/serving/session.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -52,6 +53,14 @@ absl::StatusOr<std::unique_ptr<Session>> Session::Create(SessionKey key, std::st
   session->hello_ = hello;
   session->world_model_ = *std::move(world_model);
   session->strategy_ = *std::move(strategy);
+  if (!factories.world_trace_dir.empty()) {
+    // A trace that cannot be opened is reported, not fatal: play goes on.
+    if (absl::Status st =
+            session->trace_.Open(factories.world_trace_dir, hello.team_name(), hello.unum());
+        !st.ok()) {
+      std::fprintf(stderr, "ss2d-brain: world trace: %s\n", st.ToString().c_str());
+    }
+  }
   return session;
 }
 
@@ -92,6 +101,9 @@ absl::StatusOr<pb::Decision> Session::Decide(uint64_t owner, const pb::DecisionR
   if (request.has_previous_sent()) world_model_->OnCommandsSent(FromProto(request.previous_sent()));
   world_model_->Update(request);
   const SteadyClock::time_point updated = SteadyClock::now();
+  if (trace_.is_open()) {
+    trace_.Write(world_model_->state(), world_model_->ground_truth()).IgnoreError();
+  }
 
   DecisionBudget budget;
   budget.deadline = DecisionDeadline(received, request.deadline_ms(), timing);

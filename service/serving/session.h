@@ -26,6 +26,7 @@
 #include "absl/synchronization/mutex.h"
 #include "absl/time/time.h"
 #include "service/behavior/strategy.h"
+#include "service/world/perception/world_trace.h"
 #include "service/world/world_model.h"
 #include "ss2d/brain/v1/session.pb.h"
 
@@ -40,6 +41,10 @@ using StrategyFactory =
 struct SessionFactories {
   WorldModelFactory world_model;
   StrategyFactory strategy;
+  // When not empty, every session writes a world-model trace (one JSON line
+  // per decision, see service/world/perception/world_trace.h) into this
+  // directory as <team>_<unum>.jsonl.
+  std::string world_trace_dir;
 };
 
 // Sessions are keyed by (match_id, team_name, unum).
@@ -135,6 +140,8 @@ class Session {
   brain::v1::Hello hello_ ABSL_GUARDED_BY(mu_);
   std::unique_ptr<WorldModel> world_model_ ABSL_GUARDED_BY(mu_);
   std::unique_ptr<Strategy> strategy_ ABSL_GUARDED_BY(mu_);
+  // Open only with SessionFactories::world_trace_dir.
+  WorldTraceWriter trace_ ABSL_GUARDED_BY(mu_);
 };
 
 }  // namespace ss2d::serving

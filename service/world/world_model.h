@@ -36,6 +36,11 @@ class WorldModel {
 
   virtual const WorldState& state() const = 0;
   virtual const MatchParams& params() const = 0;
+
+  // The server's ground truth (fullstate) kept beside a perception estimate,
+  // for logging only; nullptr when there is none or when state() already is
+  // the ground truth.
+  virtual const WorldState* ground_truth() const { return nullptr; }
 };
 
 }  // namespace ss2d

@@ -63,7 +63,7 @@ class PerceptionWorldModel : public WorldModel {
 
   // The fullstate ground truth of the latest cycle, when the server sends
   // fullstate (for logging beside the estimate only).
-  const WorldState* ground_truth() const;
+  const WorldState* ground_truth() const override;
 
   // The last see's localization (global frame), if it succeeded.
   const std::optional<SelfPose>& last_pose() const { return last_pose_; }
