@@ -57,7 +57,11 @@ std::unique_ptr<ChildProcess> StartAgent(const std::string& dir, int server_port
 
 // Every decision point answered with well-formed commands, at most one body
 // command, and (done) in synch mode.
-void ExpectAllAnswered(const FakeServerResult& result, bool synch, const std::string& agent_log) {
+// `require_body`: also exactly one body command per decision point (our
+// fake brain and the fallback always send one; the real brain may choose not
+// to).
+void ExpectAllAnswered(const FakeServerResult& result, bool synch, const std::string& agent_log,
+                       bool require_body = false) {
   int answered = 0;
   for (size_t i = 0; i < result.points.size(); ++i) {
     const DecisionPoint& p = result.points[i];
@@ -74,7 +78,9 @@ void ExpectAllAnswered(const FakeServerResult& result, bool synch, const std::st
     EXPECT_LE(body, 1) << "more than one body command in one cycle";
     if (synch) {
       EXPECT_TRUE(p.done) << "no (done); agent log:\n" << agent_log;
-      EXPECT_EQ(body, 1) << "a think without a body command";
+      if (require_body) {
+        EXPECT_EQ(body, 1) << "a think without a body command";
+      }
     }
     if (!p.received.empty()) ++answered;
   }
@@ -267,7 +273,7 @@ TEST_F(E2eTest, LateBrainAnswersAreReplacedByTheFallbackAndDropped) {
   const FakeServerResult& result = (*server)->result();
   ASSERT_TRUE(result.error.empty()) << result.error;
   ASSERT_EQ(static_cast<int>(result.points.size()), thinks);
-  ExpectAllAnswered(result, /*synch=*/true, log);
+  ExpectAllAnswered(result, /*synch=*/true, log, /*require_body=*/true);
   // The brain's answers carry (say "sN") for request N. Late ones (N a
   // multiple of kLateEvery) must never reach the server; the others arrive
   // in order, each in the cycle of its own think.
@@ -347,7 +353,7 @@ TEST_F(E2eTest, ResumedHelloCarriesThePlayerTypeChangesSeenSince) {
   const std::string log = ReadFile(dir_ + "/agent.err");
   ASSERT_TRUE(code.has_value()) << log;
   EXPECT_EQ(*code, 0) << log;
-  ExpectAllAnswered((*server)->result(), /*synch=*/true, log);
+  ExpectAllAnswered((*server)->result(), /*synch=*/true, log, /*require_body=*/true);
 
   const std::vector<brain::v1::Hello> hellos = brain.hellos();
   ASSERT_GE(hellos.size(), 2u) << log;
@@ -377,7 +383,7 @@ TEST_F(E2eTest, ReconnectFlagSendsReconnectAndKeepsTheUnum) {
   ASSERT_TRUE(code.has_value()) << log;
   EXPECT_EQ(*code, 0) << log;
   EXPECT_EQ((*server)->result().init, "(reconnect E2E 5)");
-  ExpectAllAnswered((*server)->result(), /*synch=*/true, log);
+  ExpectAllAnswered((*server)->result(), /*synch=*/true, log, /*require_body=*/true);
   EXPECT_EQ(brain.hello().unum(), 5);
   EXPECT_TRUE(brain.hello().init().init().reconnect());
 }
