@@ -1,0 +1,303 @@
+#include "service/behavior/chain_strategy.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "service/behavior/skills/go_to_point.h"
+#include "service/behavior/skills/intercept_skill.h"
+#include "service/behavior/skills/tackle_decision.h"
+
+namespace ss2d {
+namespace {
+
+// Scan moment when not localized (a turn of 60 deg shows new flags).
+constexpr double kScanMoment = 60.0;
+// Distance (metres) within which a player seen kicking is the one who
+// touched the ball.
+constexpr double kTouchDist = 2.0;
+
+}  // namespace
+
+ChainStrategy::ChainStrategy(const StrategyConfig& config, std::unique_ptr<OnBallPlanner> planner)
+    : config_(config),
+      name_(planner ? "chain" : "rules"),
+      planner_(std::move(planner)),
+      rules_(config.rules),
+      formation_(config.formation),
+      set_play_(config.set_play),
+      stamina_(config.stamina),
+      support_(config.support),
+      assigner_(config.marking),
+      goalie_(config.goalie),
+      executor_(config.kick, config.dribble, config.hold),
+      view_(config.view) {}
+
+void ChainStrategy::UpdateMemory(const WorldState& w) {
+  if (!has_mode_ || w.play_mode != mode_) {
+    mode_ = w.play_mode;
+    mode_elapsed_ = 0;
+    has_mode_ = true;
+    if (!w.play_mode.IsPlayOn()) ours_touched_last_ = false;
+    executor_.Reset();
+  } else {
+    ++mode_elapsed_;
+  }
+  // Touches seen this cycle.
+  for (const PlayerState& t : w.teammates) {
+    if ((t.kicking || t.tackling) && t.pos.Dist(w.ball.pos) < kTouchDist) ours_touched_last_ = true;
+  }
+  for (const PlayerState& o : w.opponents) {
+    if ((o.kicking || o.tackling) && o.pos.Dist(w.ball.pos) < kTouchDist) {
+      ours_touched_last_ = false;
+      set_play_kicked_ = false;
+    }
+  }
+  if (set_play_kicked_) {
+    bool other_touch = false;
+    for (const PlayerState& t : w.teammates) {
+      other_touch =
+          other_touch || ((t.kicking || t.tackling) && t.pos.Dist(w.ball.pos) < kTouchDist);
+    }
+    const bool restarted = !w.play_mode.IsPlayOn() && mode_elapsed_ == 0;
+    if (other_touch || restarted || w.cycle - set_play_kick_cycle_ > 100 ||
+        w.cycle < set_play_kick_cycle_) {
+      set_play_kicked_ = false;
+    }
+  }
+}
+
+bool ChainStrategy::CooldownActive(const WorldState& /*w*/) const { return set_play_kicked_; }
+
+bool ChainStrategy::OurKickOff(const WorldState& w, const ServerParam& sp) const {
+  if (w.play_mode.mode == GameMode::kGoal) return w.play_mode.side == ModeSide::kTheirs;
+  const int half = sp.half_time_cycles > 0 ? w.cycle / sp.half_time_cycles : 0;
+  const bool left_kicks = half % 2 == 0;
+  return left_kicks == (w.our_side != Side::kRight);
+}
+
+TeamPhase ChainStrategy::Phase(const DecisionContext& ctx) const {
+  const PlayMode& m = ctx.world().play_mode;
+  if (m.IsOurSetPlay()) return TeamPhase::kAttack;
+  if (m.IsTheirSetPlay()) return TeamPhase::kDefend;
+  const int ours = ctx.OurCycles();
+  const int theirs = ctx.TheirCycles();
+  if (ours < theirs) return TeamPhase::kAttack;
+  if (theirs < ours) return TeamPhase::kDefend;
+  return TeamPhase::kContested;
+}
+
+int ChainStrategy::ChaserUnum(const DecisionContext& ctx) const {
+  const WorldState& w = ctx.world();
+  int best = w.self.unum;
+  int best_c = ctx.intercept().self_cycles();
+  const auto& tm = ctx.intercept().teammates();
+  for (size_t i = 0; i < w.teammates.size() && i < tm.size(); ++i) {
+    const PlayerState& t = w.teammates[i];
+    if (t.goalie || t.unum <= 0) continue;
+    if (tm[i].cycles < best_c || (tm[i].cycles == best_c && t.unum < best)) {
+      best_c = tm[i].cycles;
+      best = t.unum;
+    }
+  }
+  return best;
+}
+
+bool ChainStrategy::ShouldIntercept(const DecisionContext& ctx) const {
+  const WorldState& w = ctx.world();
+  const InterceptResult& me = ctx.intercept().self();
+  if (!me.reachable()) return false;
+  if (ChaserUnum(ctx) == w.self.unum) return true;
+  // Press with a second player when they get the ball in our third.
+  if (w.ball.pos.x < config_.press_x && ctx.TheirCycles() < ctx.OurCycles()) {
+    int faster = 0;
+    const auto& tm = ctx.intercept().teammates();
+    for (size_t i = 0; i < w.teammates.size() && i < tm.size(); ++i) {
+      if (!w.teammates[i].goalie && tm[i].cycles < me.cycles) ++faster;
+    }
+    return faster <= 1;
+  }
+  return false;
+}
+
+BodyCmd ChainStrategy::GoTo(const DecisionContext& ctx, const Vector2D& target, double dist_thr,
+                            RunUrgency urgency) {
+  const SelfState& self = ctx.self();
+  GoToPointOptions go;
+  go.dist_thr = dist_thr;
+  go.max_power = stamina_.LimitDashPower(self, ctx.type(), ctx.sp(), 100.0, urgency);
+  if (auto cmd = GoToPoint(ctx.body(), self, target, go)) return *cmd;
+  return TurnTo(ctx.body(), self, ctx.ball().pos);
+}
+
+BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
+  const WorldState& w = ctx.world();
+  const ServerParam& sp = ctx.sp();
+  const int unum = w.self.unum;
+  const Vector2D home = formation_.Home(unum, w, phase, sp);
+  Vector2D target = home;
+  double thr = config_.position_dist_thr;
+  RunUrgency urgency = RunUrgency::kNormal;
+  if (w.play_mode.IsPlayOn()) {
+    if (phase == TeamPhase::kAttack) {
+      const Role role = DynamicFormation::RoleOf(unum);
+      if (role != Role::kCenterBack && role != Role::kSideBack) {
+        const InterceptTable& it = ctx.intercept();
+        const int fastest = it.fastest_teammate();
+        Vector2D ball_at = w.ball.pos;
+        if (fastest >= 0 && static_cast<size_t>(fastest) < it.teammates().size()) {
+          ball_at = it.teammates()[static_cast<size_t>(fastest)].ball_pos;
+        }
+        target = support_.SupportTarget(ctx, home, ball_at);
+      }
+    } else if (phase == TeamPhase::kDefend) {
+      TeamHomes homes{};
+      for (int u = 1; u <= 11; ++u)
+        homes[static_cast<size_t>(u)] = formation_.Home(u, w, phase, sp);
+      const MarkAssignment marks = assigner_.Assign(w, homes, ChaserUnum(ctx), sp);
+      if (marks.opponent[static_cast<size_t>(unum)] >= 0) {
+        target = marks.spot[static_cast<size_t>(unum)];
+        thr = 0.5;
+      }
+      if (w.ball.pos.x < 0.0) urgency = RunUrgency::kCritical;
+    }
+  }
+  if (w.self.pos.Dist(w.ball.pos) > config_.far_from_play_dist &&
+      urgency != RunUrgency::kCritical) {
+    urgency = RunUrgency::kRecover;
+  }
+  return GoTo(ctx, target, thr, urgency);
+}
+
+BodyCmd ChainStrategy::OnBall(const DecisionContext& ctx, const DecisionBudget& budget,
+                              bool set_play, std::optional<KickReport>* kick,
+                              std::vector<LookTarget>* look) {
+  OnBallRequest req;
+  req.set_play = set_play;
+  const auto soft =
+      std::chrono::steady_clock::now() +
+      std::chrono::microseconds(static_cast<int64_t>(config_.chain_budget_ms * 1000.0));
+  req.deadline = std::min(budget.deadline, soft);
+  OnBallAction action = planner_ ? planner_->Plan(ctx, req) : rules_.Plan(ctx, req);
+  if (set_play &&
+      (action.kind == OnBallAction::Kind::kDribble || action.kind == OnBallAction::Kind::kHold)) {
+    // One kick only in set plays.
+    action = rules_.Plan(ctx, req);
+  }
+  if (set_play) action.max_kicks = 1;
+  last_action_ = action;
+  OnBallExecution ex = executor_.Execute(ctx, action);
+  *kick = ex.kick;
+  if (action.receiver_unum > 0) {
+    if (const PlayerState* r = ctx.Teammate(action.receiver_unum)) {
+      look->push_back({r->pos, 3.0, r->pos_count});
+    }
+  }
+  if (set_play && ex.kick) {
+    set_play_kicked_ = true;
+    set_play_kick_cycle_ = ctx.world().cycle;
+  }
+  if (ex.kick && ctx.world().self.goalie == false) ours_touched_last_ = true;
+  return ex.body;
+}
+
+BodyCmd ChainStrategy::FieldPlayer(const DecisionContext& ctx, const DecisionBudget& budget,
+                                   std::optional<KickReport>* kick, std::vector<LookTarget>* look) {
+  const WorldState& w = ctx.world();
+  const PlayMode& mode = w.play_mode;
+  const TeamPhase phase = Phase(ctx);
+
+  if (ctx.kickable() && mode.KickAllowed() && !mode.IsTheirSetPlay() && !CooldownActive(w)) {
+    if (mode.IsPlayOn() || mode.mode == GameMode::kDropBall) {
+      return OnBall(ctx, budget, /*set_play=*/false, kick, look);
+    }
+    if (mode.IsOurSetPlay()) {
+      if (set_play_.ReadyToKick(w, mode_elapsed_)) {
+        return OnBall(ctx, budget, /*set_play=*/true, kick, look);
+      }
+      return TurnTo(ctx.body(), w.self, Vector2D(ctx.sp().pitch_length * 0.5, 0.0));
+    }
+  }
+
+  if (mode.IsPlayOn() || mode.mode == GameMode::kDropBall) {
+    if (auto cmd = executor_.ContinueDribble(ctx)) return *cmd;
+    if (auto tackle = DecideTackle(ctx, config_.tackle)) return *tackle;
+    if (!CooldownActive(w) && ShouldIntercept(ctx)) {
+      InterceptSkillOptions io;
+      io.max_power =
+          stamina_.LimitDashPower(w.self, ctx.type(), ctx.sp(), 100.0, RunUrgency::kCritical);
+      return InterceptCmd(ctx, io);
+    }
+    return Position(ctx, phase);
+  }
+  if (mode.IsOurSetPlay() && !CooldownActive(w) && set_play_.SelfIsTaker(w)) {
+    GoToPointOptions go;
+    go.dist_thr = std::max(0.3, ctx.type().kickable_area * 0.5);
+    go.max_power =
+        stamina_.LimitDashPower(w.self, ctx.type(), ctx.sp(), 100.0, RunUrgency::kNormal);
+    if (auto cmd = GoToPoint(ctx.body(), w.self, w.ball.pos, go)) return *cmd;
+    return TurnTo(ctx.body(), w.self, w.ball.pos);
+  }
+  return Position(ctx, phase);
+}
+
+PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams& params,
+                                     const DecisionBudget& budget, DecisionStats* stats) {
+  PlayerCommands cmds;
+  if (!models_ || !models_->SameMatch(params)) {
+    models_ = std::make_unique<SkillModels>(params, config_.models);
+  }
+  UpdateMemory(world);
+  if (stats != nullptr) *stats = DecisionStats{};
+  const ServerParam& sp = params.server;
+  const SelfState& self = world.self;
+
+  if (world.play_mode.mode == GameMode::kTimeOver) {
+    cmds.body = TurnCmd{0.0};
+    return cmds;
+  }
+  if (world.play_mode.AllowsMove()) {
+    const Vector2D spot = formation_.KickOffPosition(self.unum, OurKickOff(world, sp), sp);
+    if (self.goalie) {
+      cmds.body = MoveCmd{Vector2D(-sp.pitch_length * 0.5 + 2.5, 0.0)};
+      if (self.localized &&
+          self.pos.Dist(std::get<MoveCmd>(cmds.body).pos) <= config_.move_tolerance) {
+        cmds.body = TurnCmd{0.0};
+      }
+    } else if (!self.localized || self.pos.Dist(spot) > config_.move_tolerance) {
+      cmds.body = MoveCmd{spot};
+    } else {
+      cmds.body = TurnTo(models_->body(self.type_id), self, world.ball.pos);
+    }
+    if (self.localized) {
+      DecisionContext ctx(world, *models_);
+      view_.Apply(ctx, {}, &cmds);
+    }
+    return cmds;
+  }
+  if (!self.localized) {
+    cmds.body = TurnCmd{kScanMoment};
+    return cmds;
+  }
+
+  DecisionContext ctx(world, *models_);
+  std::optional<KickReport> kick;
+  std::vector<LookTarget> look;
+  if (self.goalie) {
+    cmds.body = goalie_.Decide(ctx, mode_elapsed_, ours_touched_last_,
+                               planner_ ? *planner_ : rules_, executor_, stamina_, &kick);
+  } else {
+    cmds.body = FieldPlayer(ctx, budget, &kick, &look);
+  }
+  if (std::holds_alternative<std::monostate>(cmds.body)) cmds.body = TurnCmd{0.0};
+  if (kick) ours_touched_last_ = ours_touched_last_ || !self.goalie;
+
+  view_.Apply(ctx, look, &cmds);
+  cmds.say = DecideSay(ctx, kick, config_.say);
+  if (stats != nullptr && last_action_) {
+    stats->nodes_expanded = last_action_->nodes;
+    stats->depth_reached = last_action_->depth;
+  }
+  return cmds;
+}
+
+}  // namespace ss2d

@@ -1,0 +1,40 @@
+// TackleDecision: whether to tackle this cycle, and in which direction.
+//
+// A tackle freezes the tackler for tackle_cycles (10), so it is worth it
+// only when an opponent has the ball (kickable for it now) or will get it
+// before any of us, and the success probability
+// (TackleSuccessProbability, S:src/player.cpp Player::tackle) clears a
+// threshold -- a lower one near our goal, where losing the duel costs a
+// shot. The direction (relative to the body) maximises the ball's
+// resulting velocity toward the opponent goal (TackleAccel; backward
+// tackles have no power with max_back_tackle_power 0). No foul tackles.
+// Pure function; thread-safe.
+#ifndef SS2D_SERVICE_BEHAVIOR_SKILLS_TACKLE_DECISION_H_
+#define SS2D_SERVICE_BEHAVIOR_SKILLS_TACKLE_DECISION_H_
+
+#include <optional>
+
+#include "service/action/player_commands.h"
+#include "service/behavior/skills/decision_context.h"
+
+namespace ss2d {
+
+struct TackleOptions {
+  // Least success probability to tackle (HB Bhv_BasicTackle uses 0.8 in
+  // general, lower in danger).
+  double min_probability = 0.8;
+  // Near our goal (ball x below danger_x) accept this (HB: 0.5-0.6).
+  double min_probability_danger = 0.6;
+  double danger_x = -36.0;  // our penalty area line
+  // Tackle when the opponent reaches the ball this many cycles before us.
+  int opponent_lead = 1;
+  // Direction search step (degrees).
+  double dir_step = 10.0;
+};
+
+std::optional<TackleCmd> DecideTackle(const DecisionContext& ctx,
+                                      const TackleOptions& options = {});
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_BEHAVIOR_SKILLS_TACKLE_DECISION_H_

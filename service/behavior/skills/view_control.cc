@@ -1,0 +1,93 @@
+#include "service/behavior/skills/view_control.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "service/behavior/skills/go_to_point.h"
+
+namespace ss2d {
+
+double ViewHalfAngle(ViewWidthCmd w) {
+  switch (w) {
+    case ViewWidthCmd::kNarrow:
+      return 30.0;
+    case ViewWidthCmd::kNormal:
+      return 60.0;
+    case ViewWidthCmd::kWide:
+      return 90.0;
+  }
+  return 60.0;
+}
+
+ViewWidthCmd ViewControl::ChooseWidth(const DecisionContext& ctx) const {
+  const double d = ctx.self().pos.Dist(ctx.ball().pos);
+  return d < options_.narrow_ball_dist ? ViewWidthCmd::kNarrow : ViewWidthCmd::kNormal;
+}
+
+void ViewControl::Apply(const DecisionContext& ctx, const std::vector<LookTarget>& extra,
+                        PlayerCommands* out) {
+  const WorldState& w = ctx.world();
+  const SelfState& self = w.self;
+  const ServerParam& sp = ctx.sp();
+
+  const ViewWidthCmd width = ChooseWidth(ctx);
+  if (!sent_ || width != last_ || w.cycle - last_sent_cycle_ >= options_.resend_view_cycles ||
+      w.cycle < last_sent_cycle_) {
+    out->change_view = width;
+    sent_ = true;
+    last_ = width;
+    last_sent_cycle_ = w.cycle;
+  }
+  if (!self.localized) return;
+
+  const double body_next = BodyAfter(ctx.body(), self, out->body);
+  const Vector2D eye = self.pos + self.vel;
+  const double half = ViewHalfAngle(width) - options_.cone_margin;
+
+  std::vector<LookTarget> targets = extra;
+  const double ball_dist = eye.Dist(w.ball.pos);
+  const Vector2D ball_next = w.ball.pos + w.ball.vel;
+  targets.push_back({ball_next, options_.ball_weight, w.ball.pos_count});
+  for (const PlayerState& o : w.opponents) {
+    const double d = eye.Dist(o.pos);
+    if (d < options_.opponent_radius) {
+      targets.push_back({o.pos + o.vel,
+                         options_.opponent_weight * (1.0 - d / (2.0 * options_.opponent_radius)),
+                         o.pos_count});
+    }
+  }
+  for (const PlayerState& t : w.teammates) {
+    if (eye.Dist(t.pos) < options_.teammate_radius) {
+      targets.push_back({t.pos + t.vel, options_.teammate_weight, t.pos_count});
+    }
+  }
+
+  const bool keep_ball = ball_dist < options_.keep_ball_dist;
+  const double ball_dir = (ball_next - eye).Angle();
+  double best_neck = 0.0;
+  double best_score = -1.0;
+  for (double neck = sp.min_neck_angle; neck <= sp.max_neck_angle + 1e-9;
+       neck += options_.neck_step) {
+    const double face = body_next + neck;
+    if (keep_ball && ball_dist > 0.5 && std::fabs(AngleDiff(ball_dir, face)) > half) continue;
+    double score = 0.0;
+    for (const LookTarget& t : targets) {
+      if (std::fabs(AngleDiff((t.pos - eye).Angle(), face)) > half) continue;
+      score += t.weight * (1.0 + std::min(t.staleness, options_.max_staleness));
+    }
+    // Prefer small neck moves on ties.
+    score -= 1e-3 * std::fabs(neck - self.neck);
+    if (score > best_score) {
+      best_score = score;
+      best_neck = neck;
+    }
+  }
+  if (best_score < 0.0) {
+    // No angle keeps the ball in view (it is behind): look as far toward it
+    // as the neck allows.
+    best_neck = std::clamp(AngleDiff(ball_dir, body_next), sp.min_neck_angle, sp.max_neck_angle);
+  }
+  out->turn_neck = std::clamp(best_neck - self.neck, sp.min_neck_moment, sp.max_neck_moment);
+}
+
+}  // namespace ss2d

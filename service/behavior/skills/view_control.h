@@ -1,0 +1,74 @@
+// ViewControl: where to turn the neck and which view width to use, so the
+// next `see` shows what the plan needs.
+//
+// Targets (the ball, the plan's receiver, nearby opponents and teammates)
+// carry a weight; a target's worth is weight * (1 + its staleness in
+// cycles, capped). Over neck angles in [min_neck, max_neck] (relative to
+// the body after this cycle's turn) the one whose view cone (half of the
+// view width, minus a margin) holds the most worth wins; the ball is
+// always kept in view when it is close. The view is narrow when the ball
+// is close (one see per cycle in synch mode, 60 deg) and normal otherwise
+// (every second cycle, 120 deg). Stateful only to avoid resending the same
+// change_view; one per player; not thread-safe.
+#ifndef SS2D_SERVICE_BEHAVIOR_SKILLS_VIEW_CONTROL_H_
+#define SS2D_SERVICE_BEHAVIOR_SKILLS_VIEW_CONTROL_H_
+
+#include <vector>
+
+#include "service/action/player_commands.h"
+#include "service/behavior/skills/decision_context.h"
+
+namespace ss2d {
+
+struct LookTarget {
+  Vector2D pos;
+  double weight = 1.0;
+  int staleness = 0;  // cycles since last seen
+};
+
+struct ViewOptions {
+  // Narrow view when the ball is closer than this (metres; HB uses narrow
+  // in close play and normal otherwise).
+  double narrow_ball_dist = 12.0;
+  // Weights: ball, extra (plan) targets are given by the caller, nearby
+  // opponents / teammates, within these radii.
+  double ball_weight = 4.0;
+  double opponent_weight = 1.5;
+  double opponent_radius = 20.0;
+  double teammate_weight = 0.6;
+  double teammate_radius = 30.0;
+  // The ball must stay in the cone when closer than this (metres).
+  double keep_ball_dist = 30.0;
+  // Staleness cap (cycles) and cone margin (degrees; objects at the cone's
+  // edge may be cut off by the noisy direction).
+  int max_staleness = 10;
+  double cone_margin = 5.0;
+  double neck_step = 10.0;
+  // Re-send the view width this often even when unchanged (cycles).
+  int resend_view_cycles = 50;
+};
+
+class ViewControl {
+ public:
+  explicit ViewControl(const ViewOptions& options = {}) : options_(options) {}
+
+  // Fills out->turn_neck and (when it changes) out->change_view, given the
+  // body command already chosen and extra targets of the plan.
+  void Apply(const DecisionContext& ctx, const std::vector<LookTarget>& extra, PlayerCommands* out);
+
+  // The view width for this situation.
+  ViewWidthCmd ChooseWidth(const DecisionContext& ctx) const;
+
+ private:
+  ViewOptions options_;
+  bool sent_ = false;
+  ViewWidthCmd last_ = ViewWidthCmd::kNormal;
+  int last_sent_cycle_ = 0;
+};
+
+// Half the view cone of `w` in degrees (narrow 30, normal 60, wide 90).
+double ViewHalfAngle(ViewWidthCmd w);
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_BEHAVIOR_SKILLS_VIEW_CONTROL_H_

@@ -1,0 +1,68 @@
+// StrategyConfig: every tunable of the team in one value -- the physics
+// models' options, the skills' options, the team parts (formation, set
+// plays, goalie, support, marking), the rule-based planner, the chain
+// planner's config and the per-decision budget. Built once per team and
+// passed by const& to MakeStrategy; each field's defaults and provenance
+// are in its Options struct.
+#ifndef SS2D_SERVICE_BEHAVIOR_STRATEGY_CONFIG_H_
+#define SS2D_SERVICE_BEHAVIOR_STRATEGY_CONFIG_H_
+
+#include <memory>
+
+#include "service/behavior/skills/dribble_executor.h"
+#include "service/behavior/skills/go_to_point.h"
+#include "service/behavior/skills/hold_ball.h"
+#include "service/behavior/skills/kick_executor.h"
+#include "service/behavior/skills/say_policy.h"
+#include "service/behavior/skills/skill_models.h"
+#include "service/behavior/skills/stamina_policy.h"
+#include "service/behavior/skills/tackle_decision.h"
+#include "service/behavior/skills/view_control.h"
+#include "service/behavior/team/defensive_assigner.h"
+#include "service/behavior/team/dynamic_formation.h"
+#include "service/behavior/team/goalie.h"
+#include "service/behavior/team/off_ball_movement.h"
+#include "service/behavior/team/rule_based_planner.h"
+#include "service/behavior/team/set_play.h"
+
+namespace ss2d {
+namespace chain {
+struct ChainConfig;
+}  // namespace chain
+
+struct StrategyConfig {
+  SkillModelOptions models;
+  DynamicFormationOptions formation;
+  StaminaOptions stamina;
+  KickExecutorOptions kick;
+  DribbleExecutorOptions dribble;
+  HoldBallOptions hold;
+  TackleOptions tackle;
+  ViewOptions view;
+  SayOptions say;
+  GoalieOptions goalie;
+  SetPlayOptions set_play;
+  SupportOptions support;
+  ProximityAssignerOptions marking;
+  RuleBasedPlannerOptions rules;
+  // The chain planner's config (service/chain); null = its defaults.
+  std::shared_ptr<const chain::ChainConfig> chain;
+
+  // Positioning run: arrival radius (metres).
+  double position_dist_thr = 1.0;
+  // A player farther than this from the ball recovers stamina (metres).
+  double far_from_play_dist = 35.0;
+  // A second player presses the ball in our third (ball x below this).
+  double press_x = -20.0;
+  // Wall-clock budget of one on-ball search (ms); the decision's own
+  // deadline is respected too. The brain's decision deadline is ~60 ms
+  // in synch mode (synch_offset); 20 ms leaves room for 11 players on 2
+  // cores.
+  double chain_budget_ms = 20.0;
+  // Moves before kick-off: re-move when farther than this from the spot.
+  double move_tolerance = 0.5;
+};
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_BEHAVIOR_STRATEGY_CONFIG_H_

@@ -1,0 +1,34 @@
+// MakeStrategy: the strategies by name, for the serving layer.
+//
+//   "chain"     ChainStrategy with the chain-action planner (service/chain)
+//               on the ball; falls back to "rules" when the chain library
+//               is not built in.
+//   "rules"     ChainStrategy with the rule-based on-ball planner.
+//   "baseline"  the first BaselineStrategy.
+// Unknown names give nullptr. Thread-safe (no shared state).
+#ifndef SS2D_SERVICE_BEHAVIOR_STRATEGY_FACTORY_H_
+#define SS2D_SERVICE_BEHAVIOR_STRATEGY_FACTORY_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "service/behavior/strategy.h"
+#include "service/behavior/strategy_config.h"
+#include "service/behavior/team/on_ball_planner.h"
+
+namespace ss2d {
+
+inline constexpr char kDefaultStrategyName[] = "chain";
+
+std::unique_ptr<Strategy> MakeStrategy(const std::string& name, const StrategyConfig& config = {});
+std::vector<std::string> StrategyNames();
+
+// The chain-action on-ball planner, or nullptr when the chain library is
+// not part of this build (defined in chain_on_ball_planner.cc or
+// no_chain_on_ball_planner.cc).
+std::unique_ptr<OnBallPlanner> MakeChainOnBallPlanner(const StrategyConfig& config);
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_BEHAVIOR_STRATEGY_FACTORY_H_

@@ -1,0 +1,43 @@
+// ChainOnBallPlanner: the on-ball decision from the chain-action search
+// (service/chain ChainPlanner): the first action of the best chain,
+// translated to an OnBallAction for the skills (kicks are re-solved by
+// the KickExecutor from the observed ball, so the chain's first_step is
+// not needed). In set plays, chains whose first action is not a one-kick
+// action fall back to the rule-based planner.
+//
+// Owns the ChainModels and the planner, rebuilt when the match parameters
+// change. One per player session; not thread-safe.
+#ifndef SS2D_SERVICE_BEHAVIOR_TEAM_CHAIN_ON_BALL_PLANNER_H_
+#define SS2D_SERVICE_BEHAVIOR_TEAM_CHAIN_ON_BALL_PLANNER_H_
+
+#include <memory>
+
+#include "service/behavior/team/on_ball_planner.h"
+#include "service/behavior/team/rule_based_planner.h"
+#include "service/chain/chain_config.h"
+#include "service/chain/chain_models.h"
+#include "service/chain/chain_planner.h"
+
+namespace ss2d {
+
+class ChainOnBallPlanner : public OnBallPlanner {
+ public:
+  ChainOnBallPlanner(const chain::ChainConfig& config, const RuleBasedPlannerOptions& rules);
+
+  const char* name() const override { return "chain"; }
+  OnBallAction Plan(const DecisionContext& ctx, const OnBallRequest& request) override;
+
+  // The chain action as an OnBallAction.
+  static OnBallAction Translate(const chain::CooperativeAction& a);
+
+ private:
+  chain::ChainConfig config_;
+  RuleBasedOnBallPlanner rules_;
+  std::unique_ptr<chain::ChainModels> models_;
+  std::unique_ptr<chain::ChainPlanner> planner_;
+  const SkillModels* built_for_ = nullptr;
+};
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_BEHAVIOR_TEAM_CHAIN_ON_BALL_PLANNER_H_

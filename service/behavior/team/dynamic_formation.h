@@ -1,0 +1,90 @@
+// DynamicFormation: where each of our players stands without the ball, by
+// role, ball position, team phase and play mode (a Delaunay-free dynamic
+// formation).
+//
+// A 4-3-3 by uniform number: 1 goalie; 2,3 centre backs; 4,5 full backs;
+// 6 holding midfielder; 7,8 midfielders; 9,11 wingers; 10 centre forward.
+// Home = base + ball * share (per role), shifted up in attack and back in
+// defence; the back four hold one line that stays goal-side of the ball;
+// everyone stays onside (behind the opponents' offside line from
+// WorldState, minus a margin), inside the pitch, out of the 9.15 m circle
+// of their set plays, and in our half before a kick-off. Positions are in
+// our frame. Immutable; thread-safe.
+#ifndef SS2D_SERVICE_BEHAVIOR_TEAM_DYNAMIC_FORMATION_H_
+#define SS2D_SERVICE_BEHAVIOR_TEAM_DYNAMIC_FORMATION_H_
+
+#include "service/geom/vector2d.h"
+#include "service/params/server_param.h"
+#include "service/world/world_state.h"
+
+namespace ss2d {
+
+enum class Role { kGoalie, kCenterBack, kSideBack, kDefensiveMid, kMidfielder, kWing, kForward };
+
+// Who has the ball, as the team sees it.
+enum class TeamPhase {
+  kAttack,     // we control it or reach it first
+  kDefend,     // they do
+  kContested,  // nobody clearly
+};
+
+struct DynamicFormationOptions {
+  // Share of the ball's x / y added to the base position, per line
+  // (defenders follow the ball less, forwards more; HB's 4-3-3 .conf
+  // formations move about this much).
+  double back_x_share = 0.5;
+  double mid_x_share = 0.6;
+  double front_x_share = 0.55;
+  double y_share = 0.35;
+  // Forward shift in attack and backward shift in defence (metres).
+  double attack_shift = 6.0;
+  double defend_shift = 4.0;
+  // The back line stays at least this far behind the ball (metres) when
+  // the ball is in our half or they attack; never deeper than
+  // min_back_line_x, never above max_back_line_x.
+  double line_behind_ball = 6.0;
+  double min_back_line_x = -44.0;
+  double max_back_line_x = 5.0;
+  // Onside: this far behind the offside line (metres).
+  double offside_margin = 0.8;
+  // Inside the pitch by this much (metres).
+  double pitch_inset = 1.5;
+  // Their set plays: outside this distance from the ball (9.15 + 0.5).
+  double set_play_clear_dist = 9.65;
+  // Their goal kick: stay out of their penalty area by this margin.
+  double goal_kick_margin = 1.0;
+  // Kick-off: everyone at least this far outside the centre circle, in
+  // our half by kickoff_half_margin.
+  double circle_margin = 1.0;
+  double kickoff_half_margin = 0.5;
+};
+
+class DynamicFormation {
+ public:
+  explicit DynamicFormation(const DynamicFormationOptions& options = {}) : options_(options) {}
+
+  static Role RoleOf(int unum);
+  // The position with the ball at the centre spot.
+  static Vector2D Base(int unum);
+
+  // Home position of `unum` for the world's ball and play mode.
+  Vector2D Home(int unum, const WorldState& w, TeamPhase phase, const ServerParam& sp) const;
+
+  // The `move` target before a kick-off; `our_kickoff` puts the kick-off
+  // taker (kKickOffTaker) at the ball and a receiver near it.
+  Vector2D KickOffPosition(int unum, bool our_kickoff, const ServerParam& sp) const;
+
+  // `p` moved out of the circle of radius `r` around `center` (radially).
+  static Vector2D OutsideCircle(const Vector2D& p, const Vector2D& center, double r);
+
+  static constexpr int kKickOffTaker = 10;
+
+  const DynamicFormationOptions& options() const { return options_; }
+
+ private:
+  DynamicFormationOptions options_;
+};
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_BEHAVIOR_TEAM_DYNAMIC_FORMATION_H_

@@ -1,0 +1,54 @@
+// OffBallMovement: where a player without the ball goes while we attack.
+//
+// The interface takes the formation home and returns the target; the
+// default SupportPositioner looks for open space for a pass around the
+// home: candidate points on a grid within `search_radius`, scored by how
+// open the pass lane from the ball is (distance of opponents from the
+// segment and from the point), forward progress, and distance from home;
+// candidates beyond the offside line (minus a margin), outside the pitch,
+// or too close to / too far from the ball are dropped. Immutable;
+// thread-safe.
+#ifndef SS2D_SERVICE_BEHAVIOR_TEAM_OFF_BALL_MOVEMENT_H_
+#define SS2D_SERVICE_BEHAVIOR_TEAM_OFF_BALL_MOVEMENT_H_
+
+#include "service/behavior/skills/decision_context.h"
+
+namespace ss2d {
+
+class OffBallMovement {
+ public:
+  virtual ~OffBallMovement() = default;
+  // The target of self given its formation `home` when our team has the
+  // ball (or will get it) at `ball_at`.
+  virtual Vector2D SupportTarget(const DecisionContext& ctx, const Vector2D& home,
+                                 const Vector2D& ball_at) const = 0;
+};
+
+struct SupportOptions {
+  double search_radius = 7.0;  // metres around home
+  double grid_step = 3.5;
+  double min_ball_dist = 6.0;  // a pass shorter than this gains nothing
+  double max_ball_dist = 32.0;
+  double offside_margin = 1.0;
+  double pitch_inset = 2.0;
+  // Weights: lane openness (per metre, capped at lane_cap), progress (per
+  // metre of x), distance from home (per metre).
+  double lane_weight = 1.0;
+  double lane_cap = 6.0;
+  double progress_weight = 0.15;
+  double home_weight = 0.25;
+};
+
+class SupportPositioner : public OffBallMovement {
+ public:
+  explicit SupportPositioner(const SupportOptions& options = {}) : options_(options) {}
+  Vector2D SupportTarget(const DecisionContext& ctx, const Vector2D& home,
+                         const Vector2D& ball_at) const override;
+
+ private:
+  SupportOptions options_;
+};
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_BEHAVIOR_TEAM_OFF_BALL_MOVEMENT_H_

@@ -1,0 +1,278 @@
+#include "service/behavior/team/rule_based_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ss2d {
+namespace {
+
+constexpr int kNever = InterceptResult::kNever;
+// Speed the multi-kick planner reliably reaches along any direction
+// (KickPlanner tests: 2-3 kicks reach ball_speed_max minus noise).
+constexpr double kMultiKickSpeedShare = 0.95;
+// Dribble direction offsets from the goal direction (degrees).
+constexpr std::array<double, 7> kDribbleOffsets = {0.0, -25.0, 25.0, -50.0, 50.0, -80.0, 80.0};
+// A dribble needs no turn when its direction is this close to the body.
+constexpr double kDribbleNoTurnAngle = 12.0;
+
+}  // namespace
+
+const char* ToString(OnBallAction::Kind kind) {
+  switch (kind) {
+    case OnBallAction::Kind::kShoot:
+      return "shoot";
+    case OnBallAction::Kind::kPass:
+      return "pass";
+    case OnBallAction::Kind::kDribble:
+      return "dribble";
+    case OnBallAction::Kind::kHold:
+      return "hold";
+    case OnBallAction::Kind::kClear:
+      return "clear";
+  }
+  return "?";
+}
+
+double RuleBasedOnBallPlanner::FieldValue(const Vector2D& p, const ServerParam& sp) {
+  // agent2d's sample field evaluator: x + max(0, 40 - distance to goal).
+  const Vector2D goal(sp.pitch_length * 0.5, 0.0);
+  return p.x + std::max(0.0, 40.0 - p.Dist(goal));
+}
+
+double RuleBasedOnBallPlanner::MaxSpeed(const DecisionContext& ctx, double dir,
+                                        int max_kicks) const {
+  const WorldState& w = ctx.world();
+  const KickModel& km = ctx.models().kick(w.self.type_id);
+  const KickGeometry g{w.self.pos, w.self.body, w.ball.pos, w.ball.vel};
+  const OneKickResult one = km.BestOneKick(g, dir);
+  const double one_speed = one.possible ? one.speed : 0.0;
+  if (max_kicks <= 1) return one_speed;
+  return std::max(one_speed, ctx.sp().ball_speed_max * kMultiKickSpeedShare);
+}
+
+int RuleBasedOnBallPlanner::OpponentReach(const DecisionContext& ctx, const Vector2D& vel) const {
+  const WorldState& w = ctx.world();
+  const BallKinematics ball{w.ball.pos, vel};
+  int best = kNever;
+  for (const PlayerState& o : w.opponents) {
+    InterceptPlayer ip = ctx.AsInterceptPlayer(o);
+    const InterceptResult r = ctx.models().intercept().Estimate(ip, ball);
+    if (!r.reachable()) continue;
+    const int stale =
+        static_cast<int>(options_.opponent_staleness_factor * std::min(o.pos_count, 10));
+    best = std::min(best, std::max(0, r.cycles - stale));
+  }
+  return best;
+}
+
+std::optional<OnBallAction> RuleBasedOnBallPlanner::BestShot(const DecisionContext& ctx,
+                                                             int max_kicks) const {
+  const WorldState& w = ctx.world();
+  const ServerParam& sp = ctx.sp();
+  const Vector2D goal(sp.pitch_length * 0.5, 0.0);
+  if (w.ball.pos.Dist(goal) > options_.shoot_max_dist) return std::nullopt;
+  const KickModel& km = ctx.models().kick(w.self.type_id);
+  const KickGeometry g{w.self.pos, w.self.body, w.ball.pos, w.ball.vel};
+  const double half = sp.goal_width * 0.5 - options_.shoot_post_inset;
+  std::optional<OnBallAction> best;
+  int best_margin = std::numeric_limits<int>::min();
+  for (int i = 0; i < options_.shoot_points; ++i) {
+    const double y =
+        options_.shoot_points == 1 ? 0.0 : -half + 2.0 * half * i / (options_.shoot_points - 1);
+    const Vector2D target(goal.x, y);
+    const double dir = (target - w.ball.pos).Angle();
+    const double speed = MaxSpeed(ctx, dir, max_kicks);
+    if (speed < 1.0) continue;
+    const double dist = target.Dist(w.ball.pos);
+    const std::optional<int> travel = ctx.models().ball().CyclesToTravel(dist, speed);
+    if (!travel) continue;
+    const OneKickResult one = km.BestOneKick(g, dir);
+    const int delay = (one.possible && one.speed >= speed - 1e-6) ? 0 : 1;
+    const int opp = OpponentReach(ctx, Vector2D::Polar(speed, dir));
+    const int margin = (opp == kNever ? 100 : opp - delay) - *travel;
+    if (margin < options_.shot_margin) continue;
+    // Prefer the larger margin, then the point nearer the middle.
+    if (margin > best_margin ||
+        (margin == best_margin && best && std::fabs(y) < std::fabs(best->target.y))) {
+      best_margin = margin;
+      OnBallAction a;
+      a.kind = OnBallAction::Kind::kShoot;
+      a.target = target;
+      a.first_speed = speed;
+      a.max_kicks = max_kicks;
+      a.value = 1000.0 + margin;
+      best = a;
+    }
+  }
+  return best;
+}
+
+std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPass(const DecisionContext& ctx,
+                                                             int max_kicks) const {
+  const WorldState& w = ctx.world();
+  const ServerParam& sp = ctx.sp();
+  const KickModel& km = ctx.models().kick(w.self.type_id);
+  const KickGeometry g{w.self.pos, w.self.body, w.ball.pos, w.ball.vel};
+  const double half_l = sp.pitch_length * 0.5 - 1.0;
+  const double half_w = sp.pitch_width * 0.5 - 1.0;
+  std::optional<OnBallAction> best;
+  for (const PlayerState& t : w.teammates) {
+    if (t.unum <= 0 || t.pos_count > options_.max_receiver_pos_count) continue;
+    if (t.goalie && t.pos.x < -sp.pitch_length * 0.5 + sp.penalty_area_length + 5.0) continue;
+    if (t.pos.x > w.offside_line_x && t.pos.x > w.ball.pos.x) continue;  // offside
+    const double d0 = t.pos.Dist(w.ball.pos);
+    if (d0 < options_.pass_min_dist || d0 > options_.pass_max_dist) continue;
+    const Vector2D to_goal = (Vector2D(sp.pitch_length * 0.5, 0.0) - t.pos).WithLength(1.0);
+    const std::array<Vector2D, 4> points = {
+        t.pos + t.vel, t.pos + to_goal * options_.lead_dist,
+        t.pos + Vector2D(options_.lead_dist, 0.0),
+        t.pos + Vector2D(0.0, t.pos.y > 0 ? -options_.lead_dist : options_.lead_dist)};
+    for (const Vector2D& p : points) {
+      if (std::fabs(p.x) > half_l || std::fabs(p.y) > half_w) continue;
+      if (p.x > w.offside_line_x + 0.5 && p.x > w.ball.pos.x) continue;
+      const double dist = p.Dist(w.ball.pos);
+      const double dir = (p - w.ball.pos).Angle();
+      const double max_speed = MaxSpeed(ctx, dir, max_kicks);
+      const double want = options_.pass_end_speed + dist * (1.0 - sp.ball_decay);
+      const double speed = std::min(want, max_speed);
+      if (speed < 0.6) continue;
+      const Vector2D vel = Vector2D::Polar(speed, dir);
+      InterceptPlayer ip = ctx.AsInterceptPlayer(t);
+      const InterceptResult tr = ctx.models().intercept().Estimate(ip, {w.ball.pos, vel});
+      if (!tr.reachable()) continue;
+      const OneKickResult one = km.BestOneKick(g, dir);
+      const int delay = (one.possible && one.speed >= speed - 1e-6) ? 0 : 1;
+      const int opp = OpponentReach(ctx, vel);
+      const int margin = (opp == kNever ? 100 : opp - delay) - tr.cycles;
+      if (margin < options_.pass_margin) continue;
+      const double value = FieldValue(tr.ball_pos, sp) + 0.3 * std::min(margin, 5);
+      if (!best || value > best->value) {
+        OnBallAction a;
+        a.kind = OnBallAction::Kind::kPass;
+        a.target = tr.ball_pos;
+        a.first_speed = speed;
+        a.max_kicks = max_kicks;
+        a.receiver_unum = t.unum;
+        a.value = value;
+        best = a;
+      }
+    }
+  }
+  return best;
+}
+
+std::optional<OnBallAction> RuleBasedOnBallPlanner::BestDribble(const DecisionContext& ctx) const {
+  const WorldState& w = ctx.world();
+  const ServerParam& sp = ctx.sp();
+  const PlayerModel& model = ctx.body();
+  const PlayerType& type = ctx.type();
+  const KickModel& km = ctx.models().kick(w.self.type_id);
+  const KickGeometry g{w.self.pos, w.self.body, w.ball.pos, w.ball.vel};
+  const double goal_dir = (Vector2D(sp.pitch_length * 0.5, 0.0) - w.self.pos).Angle();
+  const double trap_r =
+      type.player_size + sp.ball_size + options_.dribble_trap_factor * type.kickable_margin;
+  const double half_l = sp.pitch_length * 0.5 - 1.0;
+  const double half_w = sp.pitch_width * 0.5 - 1.0;
+  std::optional<OnBallAction> best;
+  for (double off : kDribbleOffsets) {
+    const double dash_dir = NormalizeAngle(goal_dir + off);
+    const double diff = AngleDiff(dash_dir, w.self.body);
+    int turns = 0;
+    if (std::fabs(diff) > kDribbleNoTurnAngle) {
+      // One turn after the kick, at the drift speed of that cycle.
+      const double speed_then = w.self.vel.Length() * type.player_decay;
+      if (model.MaxTurn(speed_then) < std::fabs(diff) - kDribbleNoTurnAngle) continue;
+      turns = 1;
+    }
+    for (int n = options_.dribble_max_dash; n >= options_.dribble_min_dash; --n) {
+      BodyKinematics b = ctx.SelfBody();
+      b = model.Step(b);  // the kick cycle
+      if (turns > 0)
+        b = model.StepTurn(b, model.MomentForTurn(AngleDiff(dash_dir, b.body), b.vel.Length()));
+      const double dir_rel = model.NormalizeDashDir(AngleDiff(dash_dir, b.body));
+      for (int i = 0; i < n; ++i) b = model.StepDash(b, sp.max_dash_power, dir_rel, w.self.effort);
+      const Vector2D trap = b.pos + Vector2D::Polar(trap_r, dash_dir);
+      if (std::fabs(trap.x) > half_l || std::fabs(trap.y) > half_w) continue;
+      const int total = 1 + turns + n;
+      const double dist = trap.Dist(w.ball.pos);
+      const double speed = ctx.models().ball().FirstSpeedForDistance(dist, total);
+      const Vector2D vel = Vector2D::Polar(speed, (trap - w.ball.pos).Angle());
+      if (!km.KickForVelocity(g, vel)) continue;
+      // The kicked ball must not run into the player next cycle.
+      const Vector2D self_next = w.self.pos + w.self.vel;
+      if ((w.ball.pos + vel).Dist(self_next) < type.player_size + sp.ball_size + 0.05) continue;
+      const int opp = OpponentReach(ctx, vel);
+      if (opp != kNever && opp <= total + options_.dribble_margin) continue;
+      OnBallAction a;
+      a.kind = OnBallAction::Kind::kDribble;
+      a.target = trap;
+      a.first_speed = speed;
+      a.max_kicks = 1;
+      a.dash_dir = dash_dir;
+      a.turns = turns;
+      a.dashes = n;
+      a.value = FieldValue(trap, sp);
+      if (!best || a.value > best->value) best = a;
+      break;  // the longest safe dribble of this direction
+    }
+  }
+  return best;
+}
+
+OnBallAction RuleBasedOnBallPlanner::Clear(const DecisionContext& ctx, int max_kicks) const {
+  const WorldState& w = ctx.world();
+  OnBallAction best;
+  best.kind = OnBallAction::Kind::kClear;
+  double best_score = -std::numeric_limits<double>::max();
+  for (double off = -options_.clear_half_angle; off <= options_.clear_half_angle + 1e-9;
+       off += 15.0) {
+    const double speed = MaxSpeed(ctx, off, max_kicks);
+    if (speed <= 0.0) continue;
+    const Vector2D vel = Vector2D::Polar(speed, off);
+    const int opp = OpponentReach(ctx, vel);
+    const Vector2D land = ctx.models().ball().FuturePos(w.ball.pos, vel, 30);
+    // Out over the touch line is fine only when nothing else is.
+    const double out = std::fabs(land.y) > ctx.sp().pitch_width * 0.5 ? 5.0 : 0.0;
+    const double score = std::min(opp, 30) + 5.0 * std::cos(DegToRad(off)) - out;
+    if (score > best_score) {
+      best_score = score;
+      best.target = land;
+      best.first_speed = speed;
+      best.max_kicks = max_kicks;
+      best.value = score;
+    }
+  }
+  if (best_score == -std::numeric_limits<double>::max()) {
+    best.target = w.ball.pos + Vector2D(20.0, 0.0);
+    best.first_speed = ctx.sp().ball_speed_max;
+  }
+  return best;
+}
+
+OnBallAction RuleBasedOnBallPlanner::Plan(const DecisionContext& ctx,
+                                          const OnBallRequest& request) {
+  const int max_kicks = request.set_play ? 1 : 3;
+  if (auto shot = BestShot(ctx, max_kicks)) return *shot;
+  std::optional<OnBallAction> pass = BestPass(ctx, max_kicks);
+  std::optional<OnBallAction> dribble;
+  if (!request.set_play) dribble = BestDribble(ctx);
+  if (pass && dribble) {
+    return pass->value > dribble->value + options_.pass_over_dribble ? *pass : *dribble;
+  }
+  if (pass) return *pass;
+  if (dribble) return *dribble;
+  if (!request.set_play) {
+    const PlayerState* opp = ctx.NearestOpponent(ctx.ball().pos);
+    if (opp == nullptr || opp->pos.Dist(ctx.ball().pos) > options_.hold_safe_dist) {
+      OnBallAction hold;
+      hold.kind = OnBallAction::Kind::kHold;
+      hold.target = ctx.ball().pos;
+      hold.value = FieldValue(ctx.ball().pos, ctx.sp());
+      return hold;
+    }
+  }
+  return Clear(ctx, max_kicks);
+}
+
+}  // namespace ss2d

@@ -1,0 +1,87 @@
+// RuleBasedOnBallPlanner: the on-ball decision without a search.
+//
+// In order: shoot when a shot at some point of the goal mouth beats every
+// opponent (goalie included, catch area) by `shot_margin` cycles; else
+// the best safe pass (direct or leading, receiver's intercept before every
+// opponent's by `pass_margin` cycles, from the physics InterceptEstimator)
+// or forward dribble, whichever gains more by a simple field value; else
+// hold when nobody presses; else clear away from the opponents. All
+// reach times come from the InterceptEstimator on the kicked ball.
+// Stateless apart from options; thread-safe in practice (const use).
+#ifndef SS2D_SERVICE_BEHAVIOR_TEAM_RULE_BASED_PLANNER_H_
+#define SS2D_SERVICE_BEHAVIOR_TEAM_RULE_BASED_PLANNER_H_
+
+#include <optional>
+
+#include "service/behavior/team/on_ball_planner.h"
+
+namespace ss2d {
+
+struct RuleBasedPlannerOptions {
+  // Shots: from within this of the goal centre, at these many points
+  // across the mouth, this far inside the posts, at the fastest speed.
+  double shoot_max_dist = 25.0;
+  int shoot_points = 9;
+  double shoot_post_inset = 0.8;
+  int shot_margin = 1;  // cycles the ball must beat every opponent by
+  // Passes: receivers within [min, max] metres; lead points this far
+  // ahead/aside; ball arrives at this speed (HB: ~1.5 after the
+  // receiver's trap; lower is easier to control).
+  double pass_min_dist = 4.0;
+  double pass_max_dist = 35.0;
+  double lead_dist = 4.0;
+  double pass_end_speed = 1.3;
+  int pass_margin = 1;
+  // Teammates seen longer ago than this are not passed to (cycles).
+  int max_receiver_pos_count = 5;
+  // Opponents' reach is shortened by this share of their pos_count (the
+  // stale picture may hide how close they are).
+  double opponent_staleness_factor = 0.5;
+  // Dribbles: dash directions (relative to the goal direction, degrees),
+  // dash counts, trap margin (share of kickable_margin ahead of the body).
+  int dribble_min_dash = 3;
+  int dribble_max_dash = 8;
+  double dribble_trap_factor = 0.3;
+  int dribble_margin = 1;
+  // Field value: x progress plus closeness to the goal; a pass must beat
+  // a dribble by this (metres of value) -- dribbles keep the ball.
+  double pass_over_dribble = 2.0;
+  // Hold when no opponent is within this (metres) and nothing else works.
+  double hold_safe_dist = 5.0;
+  // Clear: kick at full speed in the direction (within +-clear_half_angle
+  // of +x) farthest from the opponents.
+  double clear_half_angle = 75.0;
+};
+
+class RuleBasedOnBallPlanner : public OnBallPlanner {
+ public:
+  explicit RuleBasedOnBallPlanner(const RuleBasedPlannerOptions& options = {})
+      : options_(options) {}
+
+  const char* name() const override { return "rules"; }
+  OnBallAction Plan(const DecisionContext& ctx, const OnBallRequest& request) override;
+
+  // The parts, for tests and for other planners' fallbacks.
+  std::optional<OnBallAction> BestShot(const DecisionContext& ctx, int max_kicks) const;
+  std::optional<OnBallAction> BestPass(const DecisionContext& ctx, int max_kicks) const;
+  std::optional<OnBallAction> BestDribble(const DecisionContext& ctx) const;
+  OnBallAction Clear(const DecisionContext& ctx, int max_kicks) const;
+
+  // The value of having the ball at `p` (our frame).
+  static double FieldValue(const Vector2D& p, const ServerParam& sp);
+
+ private:
+  // The fastest first speed the kicker can give along `dir` with up to
+  // `max_kicks` kicks.
+  double MaxSpeed(const DecisionContext& ctx, double dir, int max_kicks) const;
+  // Cycles the fastest opponent needs to control a ball kicked from the
+  // ball's position with `vel` (staleness-adjusted), and the same for a
+  // teammate (InterceptResult::kNever when not reachable).
+  int OpponentReach(const DecisionContext& ctx, const Vector2D& vel) const;
+
+  RuleBasedPlannerOptions options_;
+};
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_BEHAVIOR_TEAM_RULE_BASED_PLANNER_H_

@@ -1,0 +1,264 @@
+// The skills on constructed states, checked against the exact physics
+// models (closed loop through testing_util::Step where the skill spans
+// several cycles).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "service/behavior/skills/decision_context.h"
+#include "service/behavior/skills/dribble_executor.h"
+#include "service/behavior/skills/go_to_point.h"
+#include "service/behavior/skills/hold_ball.h"
+#include "service/behavior/skills/intercept_skill.h"
+#include "service/behavior/skills/kick_executor.h"
+#include "service/behavior/skills/say_policy.h"
+#include "service/behavior/skills/skill_models.h"
+#include "service/behavior/skills/stamina_policy.h"
+#include "service/behavior/skills/tackle_decision.h"
+#include "service/behavior/skills/view_control.h"
+#include "service/physics/tackle_and_catch.h"
+#include "service/world/perception/say_codec.h"
+#include "tests/behavior/behavior_test_util.h"
+
+namespace ss2d {
+namespace {
+
+using testing_util::DefaultParams;
+using testing_util::Player;
+using testing_util::PlayOn;
+
+class SkillsTest : public ::testing::Test {
+ protected:
+  MatchParams mp_ = DefaultParams();
+  SkillModels models_{mp_};
+};
+
+TEST_F(SkillsTest, KickExecutorReachesTargetVelocityOverSeveralKicks) {
+  // A still ball beside the player: 2.9 m/cycle forward needs 2-3 kicks.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.0, 0.6});
+  const Vector2D target(2.9, 0.0);
+  KickExecutor exec;
+  Vector2D last_vel;
+  int kicks = 0;
+  for (; kicks < 3; ++kicks) {
+    DecisionContext ctx(w, models_);
+    ASSERT_TRUE(ctx.kickable()) << "lost the ball before kick " << kicks;
+    auto k = exec.Execute(ctx, target);
+    ASSERT_TRUE(k.has_value());
+    const KickModel km(mp_.server, mp_.Type(0));
+    last_vel = km.BallVelAfterKick({w.self.pos, w.self.body, w.ball.pos, w.ball.vel},
+                                   KickCommand{k->kick.power, k->kick.direction});
+    EXPECT_NEAR((last_vel - k->ball_vel_after).Length(), 0.0, 1e-6);
+    testing_util::Step(mp_, k->kick, &w);
+    if (k->kicks_left == 0) break;
+  }
+  EXPECT_GE(kicks, 1) << "one kick cannot give 2.9 m/cycle to a ball at the side";
+  EXPECT_LT((last_vel - target).Length(), 0.02);
+  EXPECT_FALSE(exec.has_plan());
+}
+
+TEST_F(SkillsTest, KickExecutorReplansWhenTheBallIsNotWherePlanned) {
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.0, 0.6});
+  const Vector2D target(2.9, 0.0);
+  KickExecutor exec;
+  {
+    DecisionContext ctx(w, models_);
+    auto k = exec.Execute(ctx, target);
+    ASSERT_TRUE(k.has_value());
+    ASSERT_GT(k->kicks_left, 0);
+    testing_util::Step(mp_, k->kick, &w);
+  }
+  ASSERT_TRUE(exec.has_plan());
+  // Someone moved the ball 0.3 m: the remembered kick no longer fits.
+  w.ball.pos += Vector2D(-0.3, 0.0);
+  DecisionContext ctx(w, models_);
+  ASSERT_TRUE(ctx.kickable());
+  KickExecutor fresh;
+  auto replanned = exec.Execute(ctx, target);
+  auto expected = fresh.Execute(ctx, target);
+  ASSERT_TRUE(replanned && expected);
+  EXPECT_DOUBLE_EQ(replanned->kick.power, expected->kick.power);
+  EXPECT_DOUBLE_EQ(replanned->kick.direction, expected->kick.direction);
+}
+
+TEST_F(SkillsTest, KickExecutorOneKickInSetPlays) {
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.5, 0.0});
+  KickExecutor exec;
+  DecisionContext ctx(w, models_);
+  auto k = exec.Execute(ctx, Vector2D(3.0, 0.0), /*max_kicks=*/1);
+  ASSERT_TRUE(k.has_value());
+  EXPECT_EQ(k->kicks_left, 0);
+  EXPECT_FALSE(exec.has_plan());
+  EXPECT_GT(k->ball_vel_after.x, 2.0);
+}
+
+TEST_F(SkillsTest, InterceptGoesToThePredictedPointAndGetsTheBall) {
+  // Ball rolling along +x; the player stands off the line facing away.
+  WorldState w = PlayOn(7, {12.0, 4.0}, -90.0, {0.0, 0.0}, {1.6, 0.0});
+  DecisionContext first(w, models_);
+  const InterceptResult est = first.intercept().self();
+  ASSERT_TRUE(est.reachable());
+  EXPECT_TRUE(std::holds_alternative<TurnCmd>(InterceptCmd(first, {})));
+  const Vector2D point = InterceptPoint(first);
+  EXPECT_NEAR(point.Dist(est.ball_pos), 0.0, 1e-9);
+  bool got = false;
+  for (int c = 0; c <= est.cycles + 2 && !got; ++c) {
+    DecisionContext ctx(w, models_);
+    if (ctx.kickable()) {
+      got = true;
+      break;
+    }
+    testing_util::Step(mp_, InterceptCmd(ctx, {}), &w);
+  }
+  EXPECT_TRUE(got) << "estimate " << est.cycles << " cycles";
+}
+
+TEST_F(SkillsTest, GoToPointArrives) {
+  WorldState w = PlayOn(7, {0.0, 0.0}, 90.0, {30.0, 0.0});
+  const Vector2D target(10.0, -6.0);
+  GoToPointOptions go;
+  go.dist_thr = 0.5;
+  int c = 0;
+  const PlayerModel& body = models_.body(0);
+  for (; c < 40; ++c) {
+    auto cmd = GoToPoint(body, w.self, target, go);
+    if (!cmd) break;
+    testing_util::Step(mp_, *cmd, &w);
+  }
+  EXPECT_LT(c, 25);
+  EXPECT_LT(w.self.pos.Dist(target), 1.0);
+}
+
+TEST_F(SkillsTest, TurnMomentUsesInertia) {
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {30.0, 0.0});
+  w.self.vel = Vector2D(0.5, 0.0);
+  const PlayerModel& body = models_.body(0);
+  const TurnCmd t = TurnToAngle(body, w.self, 30.0);
+  EXPECT_NEAR(body.ActualTurn(t.moment, 0.5), 30.0, 1e-6);
+  EXPECT_NEAR(BodyAfter(body, w.self, t), 30.0, 1e-6);
+}
+
+TEST_F(SkillsTest, TackleWhenTheOpponentHasTheBall) {
+  WorldState w = PlayOn(4, {-20.0, 0.0}, 0.0, {-19.0, 0.0});
+  w.self.pos = Vector2D(-20.0, 0.0);
+  w.ball.pos = Vector2D(-18.75, 0.0);  // beyond our kickable area, in tackle range
+  w.opponents.push_back(Player(false, 9, {-18.2, 0.0}, 180.0));
+  DecisionContext ctx(w, models_);
+  ASSERT_FALSE(ctx.kickable());
+  auto t = DecideTackle(ctx);
+  ASSERT_TRUE(t.has_value());
+  const Vector2D accel = TackleAccel(mp_.server, w.self.pos, w.self.body, w.ball.pos, t->direction);
+  EXPECT_GT(accel.x, 0.0);
+  EXPECT_FALSE(t->foul);
+}
+
+TEST_F(SkillsTest, NoTackleForAFreeBallOrALowProbability) {
+  WorldState w = PlayOn(4, {-20.0, 0.0}, 0.0, {-18.75, 0.0});
+  DecisionContext free_ball(w, models_);
+  EXPECT_FALSE(DecideTackle(free_ball).has_value());
+  // Ball beside the body: tackle probability ~0.
+  w.ball.pos = Vector2D(-20.0, 1.6);
+  w.opponents.push_back(Player(false, 9, {-20.0, 2.2}, 180.0));
+  DecisionContext side(w, models_);
+  EXPECT_LT(TackleSuccessProbability(mp_.server, w.self.pos, w.self.body, w.ball.pos), 0.5);
+  EXPECT_FALSE(DecideTackle(side).has_value());
+}
+
+TEST_F(SkillsTest, HoldBallKeepsTheBallAwayFromTheOpponent) {
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+  w.opponents.push_back(Player(false, 5, {1.6, 0.0}, 180.0));
+  DecisionContext ctx(w, models_);
+  auto cmd = HoldBallCmd(ctx, {52.5, 0.0});
+  ASSERT_TRUE(cmd.has_value());
+  ASSERT_TRUE(std::holds_alternative<KickCmd>(*cmd));
+  const double before = w.ball.pos.Dist(w.opponents[0].pos);
+  testing_util::Step(mp_, *cmd, &w);
+  EXPECT_LE(w.ball.pos.Dist(w.self.pos), mp_.Type(0).kickable_area);
+  EXPECT_GT(w.ball.pos.Dist(w.opponents[0].pos), before + 0.5);
+}
+
+TEST_F(SkillsTest, DribbleExecutorDashesAfterTheKick) {
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.5, 0.0});
+  // The dribble kick: ball 4 m ahead in 5 cycles.
+  const double speed = models_.ball().FirstSpeedForDistance(4.0, 5);
+  KickExecutor kick;
+  DecisionContext ctx0(w, models_);
+  auto k = kick.Execute(ctx0, Vector2D(speed, 0.0), 1);
+  ASSERT_TRUE(k.has_value());
+  DribbleExecutor dribble;
+  dribble.Start(DribblePlan{0.0, 0, 4, 100.0, Vector2D(4.5, 0.0)}, w.cycle);
+  testing_util::Step(mp_, k->kick, &w);
+  int dashes = 0;
+  for (int i = 0; i < 6; ++i) {
+    DecisionContext ctx(w, models_);
+    auto cmd = dribble.Continue(ctx);
+    if (!cmd) break;
+    ASSERT_TRUE(std::holds_alternative<DashCmd>(*cmd));
+    ++dashes;
+    testing_util::Step(mp_, *cmd, &w);
+  }
+  EXPECT_GE(dashes, 3);
+  EXPECT_LE(dashes, 4);
+  EXPECT_LT(w.self.pos.Dist(w.ball.pos), 2.5);
+}
+
+TEST_F(SkillsTest, StaminaNeverCrossesTheRecoveryThreshold) {
+  StaminaPolicy policy;
+  SelfState self;
+  self.stamina = 2800.0;
+  const double p =
+      policy.LimitDashPower(self, mp_.Type(0), mp_.server, 100.0, RunUrgency::kCritical);
+  EXPECT_LE(self.stamina - p + self.recovery * mp_.Type(0).stamina_inc_max, self.stamina + 1e-9);
+  EXPECT_GE(self.stamina - p, mp_.server.recover_dec_thr * mp_.server.stamina_max - 1e-9);
+  self.stamina = 8000.0;
+  EXPECT_DOUBLE_EQ(policy.LimitDashPower(self, mp_.Type(0), mp_.server, 100.0, RunUrgency::kNormal),
+                   100.0);
+  self.stamina = 3500.0;
+  EXPECT_LE(policy.LimitDashPower(self, mp_.Type(0), mp_.server, 100.0, RunUrgency::kNormal),
+            mp_.Type(0).stamina_inc_max + 1e-9);
+}
+
+TEST_F(SkillsTest, ViewKeepsTheBallInSightAndNarrowsNearIt) {
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {-3.0, 4.0});
+  w.ball.pos_count = 2;
+  DecisionContext ctx(w, models_);
+  ViewControl view;
+  PlayerCommands cmds;
+  cmds.body = TurnCmd{0.0};
+  view.Apply(ctx, {}, &cmds);
+  ASSERT_TRUE(cmds.turn_neck.has_value());
+  ASSERT_TRUE(cmds.change_view.has_value());
+  EXPECT_EQ(*cmds.change_view, ViewWidthCmd::kNarrow);
+  const double face = w.self.body + w.self.neck + *cmds.turn_neck;
+  const double ball_dir = (w.ball.pos - w.self.pos).Angle();
+  // The ball is 127 deg off the body: the neck turns as far as it can.
+  EXPECT_LT(std::fabs(AngleDiff(ball_dir, face)), 30.0 + 1e-6 + 37.0);
+  EXPECT_GT(*cmds.turn_neck, 60.0);
+  // Unchanged view width is not re-sent next cycle.
+  PlayerCommands again;
+  again.body = TurnCmd{0.0};
+  w.cycle += 1;
+  DecisionContext ctx2(w, models_);
+  view.Apply(ctx2, {}, &again);
+  EXPECT_FALSE(again.change_view.has_value());
+}
+
+TEST_F(SkillsTest, SayTellsTheKickedBall) {
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.5, 0.0});
+  DecisionContext ctx(w, models_);
+  auto said = DecideSay(ctx, KickReport{{2.0, 0.5}, 9, {20.0, 10.0}});
+  ASSERT_TRUE(said.has_value());
+  auto msg = DecodeSay(*said);
+  ASSERT_TRUE(msg.ok());
+  EXPECT_EQ(msg->kind, SayMessage::Kind::kPass);
+  EXPECT_EQ(msg->receiver, 9);
+  EXPECT_NEAR(msg->ball_vel.x, 2.0, 0.02);
+  // Not the nearest to the ball and not kicking: silent.
+  w.ball.pos = Vector2D(10.0, 0.0);
+  w.teammates.push_back(Player(true, 8, {9.0, 0.0}));
+  DecisionContext far(w, models_);
+  EXPECT_FALSE(DecideSay(far, std::nullopt).has_value());
+}
+
+}  // namespace
+}  // namespace ss2d

@@ -1,0 +1,128 @@
+// The strategies end to end on constructed states: every decision is a
+// valid body command for the mode over a sweep of modes, positions and
+// ball positions; the factory's names.
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "service/behavior/chain_strategy.h"
+#include "service/behavior/strategy_factory.h"
+#include "tests/behavior/behavior_test_util.h"
+
+namespace ss2d {
+namespace {
+
+using testing_util::DefaultParams;
+using testing_util::Player;
+using testing_util::PlayOn;
+
+WorldState Crowded(int unum, Vector2D self_pos, Vector2D ball, PlayMode mode) {
+  WorldState w = PlayOn(unum, self_pos, 45.0, ball);
+  w.play_mode = mode;
+  for (int u = 1; u <= 11; ++u) {
+    if (u == unum) continue;
+    w.teammates.push_back(Player(true, u, DynamicFormation::Base(u) + Vector2D(5.0, 0.0)));
+  }
+  for (int u = 1; u <= 11; ++u) {
+    Vector2D p = -DynamicFormation::Base(u) + Vector2D(-8.0, 3.0);
+    w.opponents.push_back(Player(false, u, p, 180.0));
+  }
+  w.offside_line_x = 20.0;
+  return w;
+}
+
+TEST(StrategyFactoryTest, Names) {
+  for (const std::string& n : StrategyNames()) {
+    auto s = MakeStrategy(n);
+    ASSERT_NE(s, nullptr) << n;
+  }
+  EXPECT_EQ(MakeStrategy("rules")->name(), "rules");
+  EXPECT_EQ(MakeStrategy("baseline")->name(), "baseline");
+  EXPECT_EQ(MakeStrategy("nope"), nullptr);
+  const std::string chain = MakeStrategy("chain")->name();
+  EXPECT_TRUE(chain == "chain" || chain == "rules");
+}
+
+class SweepTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SweepTest, EveryDecisionIsValidForTheMode) {
+  const MatchParams mp = DefaultParams();
+  const std::vector<PlayMode> modes = {
+      {GameMode::kBeforeKickOff, ModeSide::kNone}, {GameMode::kPlayOn, ModeSide::kNone},
+      {GameMode::kKickOff, ModeSide::kOurs},       {GameMode::kKickOff, ModeSide::kTheirs},
+      {GameMode::kKickIn, ModeSide::kOurs},        {GameMode::kKickIn, ModeSide::kTheirs},
+      {GameMode::kFreeKick, ModeSide::kOurs},      {GameMode::kFreeKick, ModeSide::kTheirs},
+      {GameMode::kCornerKick, ModeSide::kOurs},    {GameMode::kCornerKick, ModeSide::kTheirs},
+      {GameMode::kGoalKick, ModeSide::kOurs},      {GameMode::kGoalKick, ModeSide::kTheirs},
+      {GameMode::kGoal, ModeSide::kOurs},          {GameMode::kOffside, ModeSide::kTheirs},
+      {GameMode::kGoalieCatch, ModeSide::kOurs},   {GameMode::kTimeOver, ModeSide::kNone},
+      {GameMode::kFoulCharge, ModeSide::kTheirs},  {GameMode::kDropBall, ModeSide::kNone},
+  };
+  const std::vector<Vector2D> balls = {{0, 0}, {-45, -10}, {40, 5}, {20, 33}, {-51, 33}};
+  int decisions = 0;
+  for (int unum : {1, 2, 6, 9, 10}) {
+    auto strategy = MakeStrategy(GetParam());
+    ASSERT_NE(strategy, nullptr);
+    for (const PlayMode& mode : modes) {
+      for (const Vector2D& ball : balls) {
+        for (const Vector2D& off :
+             {Vector2D(0.5, 0.1), Vector2D(6.0, -3.0), Vector2D(-20.0, 8.0)}) {
+          WorldState w = Crowded(unum, ball + off, ball, mode);
+          w.cycle = 200 + decisions;
+          DecisionStats stats;
+          DecisionBudget budget;
+          budget.deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(50);
+          const PlayerCommands c = strategy->Decide(w, mp, budget, &stats);
+          SCOPED_TRACE(testing::Message()
+                       << "unum " << unum << " mode " << static_cast<int>(mode.mode) << " ball "
+                       << ball.x << "," << ball.y);
+          testing_util::ExpectValidBody(c, w, mp);
+          if (c.say) {
+            EXPECT_LE(c.say->size(), 10u);
+          }
+          ++decisions;
+        }
+      }
+    }
+  }
+  EXPECT_GT(decisions, 1000);
+}
+
+INSTANTIATE_TEST_SUITE_P(All, SweepTest, ::testing::Values("chain", "rules", "baseline"));
+
+TEST(ChainStrategyTest, SetPlayTakerKicksOnceAndThenKeepsOff) {
+  const MatchParams mp = DefaultParams();
+  auto s = MakeStrategy("rules");
+  WorldState w = Crowded(9, {10.0, -33.4}, {10.5, -33.5}, {GameMode::kKickIn, ModeSide::kOurs});
+  w.opponents.clear();
+  int kicks = 0;
+  int first_kick = -1;
+  for (int i = 0; i < 40; ++i) {
+    w.cycle = 500 + i;
+    const PlayerCommands c = s->Decide(w, mp, {}, nullptr);
+    if (std::holds_alternative<KickCmd>(c.body)) {
+      ++kicks;
+      if (first_kick < 0) first_kick = i;
+      w.play_mode = PlayMode{GameMode::kPlayOn, ModeSide::kNone};  // the ball stays for the test
+    }
+  }
+  EXPECT_EQ(kicks, 1);
+  EXPECT_GE(first_kick, SetPlayOptions{}.wait_cycles);
+}
+
+TEST(ChainStrategyTest, DeterministicForTheSameInput) {
+  const MatchParams mp = DefaultParams();
+  WorldState w = Crowded(7, {0.0, 0.0}, {0.6, 0.0}, {GameMode::kPlayOn, ModeSide::kNone});
+  auto a = MakeStrategy("rules");
+  auto b = MakeStrategy("rules");
+  const PlayerCommands ca = a->Decide(w, mp, {}, nullptr);
+  const PlayerCommands cb = b->Decide(w, mp, {}, nullptr);
+  ASSERT_EQ(ca.body.index(), cb.body.index());
+  if (const KickCmd* k = std::get_if<KickCmd>(&ca.body)) {
+    EXPECT_DOUBLE_EQ(k->power, std::get<KickCmd>(cb.body).power);
+    EXPECT_DOUBLE_EQ(k->direction, std::get<KickCmd>(cb.body).direction);
+  }
+}
+
+}  // namespace
+}  // namespace ss2d

@@ -1,0 +1,229 @@
+// The team parts: formation, set-play takers, goalie, marking, support,
+// and the rule-based on-ball planner.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "service/behavior/skills/decision_context.h"
+#include "service/behavior/team/defensive_assigner.h"
+#include "service/behavior/team/dynamic_formation.h"
+#include "service/behavior/team/goalie.h"
+#include "service/behavior/team/off_ball_movement.h"
+#include "service/behavior/team/rule_based_planner.h"
+#include "service/behavior/team/set_play.h"
+#include "service/physics/tackle_and_catch.h"
+#include "tests/behavior/behavior_test_util.h"
+
+namespace ss2d {
+namespace {
+
+using testing_util::DefaultParams;
+using testing_util::Player;
+using testing_util::PlayOn;
+
+TEST(DynamicFormationTest, StaysOnsideInsideThePitchAndClearOfTheirSetPlays) {
+  const MatchParams mp = DefaultParams();
+  DynamicFormation f;
+  const double margin = f.options().offside_margin;
+  for (double bx = -50.0; bx <= 50.0; bx += 10.0) {
+    for (double by = -30.0; by <= 30.0; by += 15.0) {
+      for (double line : {0.0, 10.0, 25.0, 40.0}) {
+        for (TeamPhase phase : {TeamPhase::kAttack, TeamPhase::kDefend, TeamPhase::kContested}) {
+          WorldState w = PlayOn(2, {0.0, 0.0}, 0.0, {bx, by});
+          w.offside_line_x = std::max(line, bx);
+          for (int u = 2; u <= 11; ++u) {
+            const Vector2D h = f.Home(u, w, phase, mp.server);
+            EXPECT_LE(h.x, w.offside_line_x - margin + 1e-9) << "unum " << u;
+            EXPECT_LE(std::fabs(h.x), 52.5);
+            EXPECT_LE(std::fabs(h.y), 34.0);
+          }
+          w.play_mode = PlayMode{GameMode::kKickIn, ModeSide::kTheirs};
+          for (int u = 2; u <= 11; ++u) {
+            EXPECT_GE(f.Home(u, w, phase, mp.server).Dist(w.ball.pos), 9.15) << "unum " << u;
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(DynamicFormationTest, BackLineGoalSideOfTheBallWhenDefending) {
+  const MatchParams mp = DefaultParams();
+  DynamicFormation f;
+  WorldState w = PlayOn(2, {0.0, 0.0}, 0.0, {-20.0, 5.0});
+  for (int u = 2; u <= 5; ++u) {
+    EXPECT_LT(f.Home(u, w, TeamPhase::kDefend, mp.server).x, w.ball.pos.x);
+  }
+  // Kick-off positions: our half, outside the circle except the taker.
+  for (int u = 1; u <= 11; ++u) {
+    const Vector2D p = f.KickOffPosition(u, /*our_kickoff=*/false, mp.server);
+    EXPECT_LT(p.x, 0.0);
+    EXPECT_GE(p.Length(), mp.server.center_circle_r);
+  }
+  EXPECT_LT(f.KickOffPosition(DynamicFormation::kKickOffTaker, true, mp.server).Length(), 1.0);
+}
+
+TEST(SetPlayTest, TakerIsTheNearestFieldPlayerOrTheGoalie) {
+  WorldState w = PlayOn(7, {10.0, 30.0}, 0.0, {15.0, 34.0});
+  w.play_mode = PlayMode{GameMode::kKickIn, ModeSide::kOurs};
+  w.teammates.push_back(Player(true, 9, {14.0, 32.0}));
+  w.teammates.push_back(Player(true, 11, {20.0, 25.0}));
+  w.teammates.push_back(Player(true, 1, {-50.0, 0.0}));
+  SetPlay sp;
+  EXPECT_EQ(sp.SelectTaker(w), 9);
+  EXPECT_FALSE(sp.SelfIsTaker(w));
+  // Equal distance: the lower unum.
+  w.teammates[0].pos = Vector2D(15.0, 34.0) + (Vector2D(10.0, 30.0) - Vector2D(15.0, 34.0));
+  EXPECT_EQ(sp.SelectTaker(w), 7);
+  w.play_mode = PlayMode{GameMode::kGoalKick, ModeSide::kOurs};
+  EXPECT_EQ(sp.SelectTaker(w), 1);
+  w.play_mode = PlayMode{GameMode::kKickOff, ModeSide::kOurs};
+  EXPECT_EQ(sp.SelectTaker(w), DynamicFormation::kKickOffTaker);
+  // Waits for the positioning, kicks at the latest after max_wait.
+  w.play_mode = PlayMode{GameMode::kKickIn, ModeSide::kOurs};
+  EXPECT_FALSE(sp.ReadyToKick(w, 3));
+  EXPECT_TRUE(sp.ReadyToKick(w, sp.options().wait_cycles));
+}
+
+class GoalieTest : public ::testing::Test {
+ protected:
+  MatchParams mp_ = DefaultParams();
+  SkillModels models_{mp_};
+  Goalie goalie_;
+  RuleBasedOnBallPlanner planner_;
+  OnBallExecutor executor_;
+  StaminaPolicy stamina_;
+};
+
+TEST_F(GoalieTest, CatchesABallInThePenaltyArea) {
+  WorldState w = PlayOn(1, {-50.0, 0.0}, 30.0, {-49.2, 0.3}, {-0.5, 0.0});
+  w.opponents.push_back(Player(false, 9, {-44.0, 1.0}));
+  DecisionContext ctx(w, models_);
+  std::optional<KickReport> kick;
+  const BodyCmd cmd = goalie_.Decide(ctx, 10, false, planner_, executor_, stamina_, &kick);
+  ASSERT_TRUE(std::holds_alternative<CatchCmd>(cmd));
+  const double dir = std::get<CatchCmd>(cmd).direction;
+  EXPECT_GE(CatchProbability(mp_.server, mp_.Type(0), w.self.pos, w.self.body, dir, w.ball.pos),
+            0.9);
+}
+
+TEST_F(GoalieTest, NoCatchAfterATeammatesKickOrOutsideTheArea) {
+  WorldState w = PlayOn(1, {-50.0, 0.0}, 0.0, {-49.2, 0.3});
+  DecisionContext ctx(w, models_);
+  std::optional<KickReport> kick;
+  const BodyCmd back_pass =
+      goalie_.Decide(ctx, 10, /*teammate_kicked_last=*/true, planner_, executor_, stamina_, &kick);
+  EXPECT_FALSE(std::holds_alternative<CatchCmd>(back_pass));
+  EXPECT_TRUE(std::holds_alternative<KickCmd>(back_pass));  // clears it instead
+  WorldState out = PlayOn(1, {-34.0, 0.0}, 0.0, {-33.2, 0.0});
+  DecisionContext ctx_out(out, models_);
+  EXPECT_FALSE(goalie_.CatchNow(ctx_out, false).has_value());
+}
+
+TEST_F(GoalieTest, MovesAfterTheCatchThenKicksOnce) {
+  WorldState w = PlayOn(1, {-50.0, 0.0}, 0.0, {-49.4, 0.0});
+  w.play_mode = PlayMode{GameMode::kFreeKick, ModeSide::kOurs};
+  w.teammates.push_back(Player(true, 4, {-30.0, -20.0}));
+  DecisionContext ctx(w, models_);
+  std::optional<KickReport> kick;
+  const BodyCmd first = goalie_.Decide(ctx, 0, false, planner_, executor_, stamina_, &kick);
+  ASSERT_TRUE(std::holds_alternative<MoveCmd>(first));
+  const Vector2D spot = std::get<MoveCmd>(first).pos;
+  EXPECT_LT(spot.x, -36.0);
+  EXPECT_LT(std::fabs(spot.y), 20.16);
+  // Later in the mode: a kick.
+  WorldState later = w;
+  later.cycle += 30;
+  later.self.pos = spot;
+  later.ball.pos = spot + Vector2D(0.5, 0.0);
+  DecisionContext ctx2(later, models_);
+  const BodyCmd kick_cmd = goalie_.Decide(ctx2, 30, false, planner_, executor_, stamina_, &kick);
+  EXPECT_TRUE(std::holds_alternative<KickCmd>(kick_cmd));
+  EXPECT_TRUE(kick.has_value());
+}
+
+TEST_F(GoalieTest, GuardsOnTheBallGoalLine) {
+  const Vector2D ball(-30.0, 15.0);
+  const Vector2D g = goalie_.GuardSpot(ball, mp_.server);
+  const Vector2D goal(-52.5, 0.0);
+  const double cross = (g - goal).Cross(ball - goal);
+  EXPECT_NEAR(cross / (ball - goal).Length(), 0.0, 0.5);
+  EXPECT_GT(g.x, -52.5);
+  EXPECT_LT(g.Dist(goal), 7.0);
+}
+
+TEST(DefensiveAssignerTest, NearestFreeDefenderMarksTheMostDangerousOpponent) {
+  const MatchParams mp = DefaultParams();
+  WorldState w = PlayOn(2, {-36.0, -6.0}, 0.0, {-10.0, 0.0});
+  w.opponents.push_back(Player(false, 9, {-38.0, -4.0}));
+  w.opponents.push_back(Player(false, 10, {-30.0, 15.0}));
+  TeamHomes homes{};
+  for (int u = 1; u <= 11; ++u) homes[static_cast<size_t>(u)] = DynamicFormation::Base(u);
+  ProximityAssigner a;
+  const MarkAssignment m = a.Assign(w, homes, /*chaser_unum=*/6, mp.server);
+  EXPECT_EQ(m.opponent[2], 0);   // CB 2 takes the striker near it
+  EXPECT_EQ(m.opponent[6], -1);  // the chaser marks nobody
+  EXPECT_LT(m.spot[2].Dist(Vector2D(-52.5, 0.0)), w.opponents[0].pos.Dist(Vector2D(-52.5, 0.0)));
+  EXPECT_EQ(m.opponent[5], 1);
+}
+
+TEST(SupportTest, MovesOutOfABlockedLaneAndStaysOnside) {
+  const MatchParams mp = DefaultParams();
+  SkillModels models(mp);
+  WorldState w = PlayOn(9, {10.0, -15.0}, 0.0, {0.0, 0.0});
+  w.offside_line_x = 14.0;
+  // An opponent right on the lane ball -> home.
+  w.opponents.push_back(Player(false, 3, {5.0, -7.5}));
+  DecisionContext ctx(w, models);
+  SupportPositioner s;
+  const Vector2D home(10.0, -15.0);
+  const Vector2D t = s.SupportTarget(ctx, home, w.ball.pos);
+  EXPECT_LE(t.x, w.offside_line_x - 1.0 + 1e-9);
+  EXPECT_GT(t.Dist(home), 1.0);
+}
+
+class PlannerTest : public ::testing::Test {
+ protected:
+  MatchParams mp_ = DefaultParams();
+  SkillModels models_{mp_};
+  RuleBasedOnBallPlanner planner_;
+};
+
+TEST_F(PlannerTest, ShootsAtAnOpenGoal) {
+  WorldState w = PlayOn(10, {40.0, 0.0}, 0.0, {40.6, 0.0});
+  w.opponents.push_back(Player(false, 1, {52.0, 6.5}));
+  DecisionContext ctx(w, models_);
+  const OnBallAction a = planner_.Plan(ctx, {});
+  EXPECT_EQ(a.kind, OnBallAction::Kind::kShoot);
+  EXPECT_NEAR(a.target.x, 52.5, 1e-9);
+  EXPECT_LT(a.target.y, 0.0);  // away from the goalie
+}
+
+TEST_F(PlannerTest, PassesAroundABlockAndDribblesIntoSpace) {
+  // Pressed from the front, a free teammate to the side.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+  w.opponents.push_back(Player(false, 6, {2.5, 0.0}, 180.0));
+  w.opponents.push_back(Player(false, 7, {3.0, 2.0}, 180.0));
+  w.opponents.push_back(Player(false, 8, {3.0, -2.0}, 180.0));
+  w.teammates.push_back(Player(true, 9, {-1.0, -14.0}));
+  DecisionContext ctx(w, models_);
+  const OnBallAction a = planner_.Plan(ctx, {});
+  EXPECT_EQ(a.kind, OnBallAction::Kind::kPass);
+  EXPECT_EQ(a.receiver_unum, 9);
+  // Nobody around: dribble forward.
+  WorldState open = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+  DecisionContext ctx2(open, models_);
+  const OnBallAction d = planner_.Plan(ctx2, {});
+  EXPECT_EQ(d.kind, OnBallAction::Kind::kDribble);
+  EXPECT_GT(d.target.x, 3.0);
+  // Set plays never dribble or hold.
+  OnBallRequest sp;
+  sp.set_play = true;
+  const OnBallAction s = planner_.Plan(ctx2, sp);
+  EXPECT_TRUE(s.kind == OnBallAction::Kind::kPass || s.kind == OnBallAction::Kind::kClear ||
+              s.kind == OnBallAction::Kind::kShoot);
+  EXPECT_EQ(s.max_kicks, 1);
+}
+
+}  // namespace
+}  // namespace ss2d
