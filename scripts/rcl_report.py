@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
 """Summarizes an rcssserver .rcl message log for one team.
 
-For every player of TEAM it counts the play_on cycles (cycle,0 lines while
-the referee's last word was play_on) in which the server received at least
-one body command (dash, turn, kick, tackle, catch, move) from that player.
+For every player of TEAM it counts the play_on cycles in which the server
+received at least one body command (dash, turn, kick, tackle, catch, move)
+from that player. A play_on cycle is a cycle (lines "CYCLE,0") that starts in
+play_on and has no referee call of its own: a referee call is logged in the
+middle of a cycle (a foul is called when the tackle arrives), so in such a
+transition cycle some players' commands fall before and some after it.
 
 usage: rcl_report.py LOG.rcl TEAM [--json]
 Prints one line per player and a summary line
@@ -27,6 +30,7 @@ def main():
     as_json = "--json" in sys.argv[3:]
     mode = "before_kick_off"
     play_on_cycles = set()
+    transition_cycles = set()  # cycles with a referee call
     body = defaultdict(set)       # unum -> cycles with a body command
     commands = defaultdict(int)   # unum -> lines received
     prefix = "Recv %s_" % team
@@ -37,6 +41,7 @@ def main():
                 continue
             cycle, stopped, rest = int(m.group(1)), int(m.group(2)), m.group(3)
             if rest.startswith("(referee "):
+                transition_cycles.add(cycle)
                 word = rest[len("(referee "):-1]
                 if not re.match(r"(goal_[lr]_\d+|yellow_card|red_card|foul_[lr]$|half_time|time_up)", word):
                     mode = word
@@ -51,8 +56,9 @@ def main():
                     continue  # the coach
                 unum = int(who)
                 commands[unum] += 1
-                if stopped == 0 and mode == "play_on" and BODY.search(text):
+                if stopped == 0 and BODY.search(text):
                     body[unum].add(cycle)
+    play_on_cycles -= transition_cycles
     n = len(play_on_cycles)
     if n == 0:
         print("%s: no play_on cycle in %s" % (team, path))
