@@ -95,6 +95,13 @@ absl::Status DecisionLoop::Run(const std::atomic<bool>& stop) {
     const bool see = message.has_see();
     pending_.push_back(std::move(message));
     if (sense_body) {
+      if (cycle_open) {
+        // The previous cycle's see-wait did not run out before this one
+        // began (the server or this process was late): its commands would
+        // land in this cycle, so that cycle is skipped.
+        stats_.RecordSkippedCycle();
+        Log(LogLevel::kDebug, absl::StrCat("skipped an undecided cycle before ", cycle_));
+      }
       cycle_open = true;
       see_deadline_ms = received + options_.see_wait_ms;
     } else if (see && cycle_open) {

@@ -1,7 +1,7 @@
 // Proxy statistics: the round trip of every decision (the triggering server
 // message in -> the commands datagram out, on the monotonic clock) and
-// counts of decisions, brain answers, fallbacks, late answers and brain
-// reconnects. Summarized at exit as JSON (p50/p95/p99 in ms) and as one
+// counts of decisions, brain answers, fallbacks, late answers, skipped
+// real-time cycles and brain reconnects. Summarized at exit as JSON (p50/p95/p99 in ms) and as one
 // stderr line. Not thread-safe: the UDP loop owns it.
 #ifndef SS2D_CLIENT_AGENT_RUNTIME_STATS_H_
 #define SS2D_CLIENT_AGENT_RUNTIME_STATS_H_
@@ -33,6 +33,9 @@ class Stats {
   // answered (if any) was not the first one.
   void RecordDecision(double round_trip_ms, bool from_brain, bool after_reconnect,
                       brain::v1::DecisionTrigger trigger);
+  // Real-time mode: a sense_body came before the previous cycle was decided
+  // (its see-wait had not run out), so that cycle got no commands.
+  void RecordSkippedCycle() { ++skipped_cycles_; }
   void SetBrainCounters(const BrainCounters& counters) { brain_ = counters; }
 
   int64_t decisions() const { return decisions_; }
@@ -53,6 +56,7 @@ class Stats {
   int64_t by_think_ = 0;
   int64_t by_see_ = 0;
   int64_t by_sense_body_timeout_ = 0;
+  int64_t skipped_cycles_ = 0;
   double max_ms_ = 0;
   BrainCounters brain_;
 };

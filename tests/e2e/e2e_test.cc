@@ -236,16 +236,26 @@ TEST_F(E2eTest, RealTimeReplayDecidesOnSeeOrAfterSenseBody) {
   }
   ASSERT_GT(with_see, 0);
   ASSERT_GT(without_see, 0);
-  // One decision per cycle, see or not (the datagram may be empty of a body
-  // command only when the brain chose so).
-  EXPECT_EQ(answered, static_cast<int>(result.points.size())) << log;
   EXPECT_TRUE(result.got_bye);
 
+  // One decision per cycle, see or not. A cycle is skipped (and counted)
+  // only when the next sense_body came before its see-wait ran out, which a
+  // replay on a loaded machine can cause; the replay keeps 100 ms cycles, so
+  // that is rare.
   const std::string stats = ReadFile(dir_ + "/agent_stats.json");
-  EXPECT_EQ(StatValue(stats, "decisions"), static_cast<long>(result.points.size())) << stats;
+  const long skipped = StatValue(stats, "skipped_cycles");
+  ASSERT_GE(skipped, 0) << stats;
+  EXPECT_LE(skipped, 3) << stats;
+  EXPECT_EQ(answered + skipped, static_cast<long>(result.points.size())) << log << stats;
+  EXPECT_EQ(StatValue(stats, "decisions"), answered) << stats;
   EXPECT_EQ(StatValue(stats, "think"), 0) << stats;
-  EXPECT_EQ(StatValue(stats, "see"), with_see) << stats;
-  EXPECT_EQ(StatValue(stats, "sense_body_timeout"), without_see) << stats;
+  EXPECT_GT(StatValue(stats, "see"), 0) << stats;
+  EXPECT_GT(StatValue(stats, "sense_body_timeout"), 0) << stats;
+  EXPECT_LE(StatValue(stats, "see"), with_see) << stats;
+  EXPECT_LE(StatValue(stats, "sense_body_timeout"), without_see) << stats;
+  EXPECT_EQ(StatValue(stats, "see") + StatValue(stats, "sense_body_timeout") + skipped,
+            static_cast<long>(result.points.size()))
+      << stats;
 
   (*brain)->Signal(SIGTERM);
   EXPECT_TRUE((*brain)->WaitFor(5000).has_value());

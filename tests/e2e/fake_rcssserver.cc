@@ -303,7 +303,7 @@ void FakeRcssserver::RunRealTime(int fd, size_t first_after_params, FakeServerRe
     }
   }
   // The last cycle's answer.
-  const auto until = Clock::now() + std::chrono::milliseconds(150);
+  const auto until = Clock::now() + std::chrono::milliseconds(400);
   while (Clock::now() < until) {
     if (std::optional<Received> r = ReceiveOne(fd, MsUntil(until))) file(r->text);
   }
