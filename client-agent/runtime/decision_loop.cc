@@ -148,6 +148,21 @@ absl::Status DecisionLoop::Decide(DecisionTrigger trigger, double trigger_time_m
                                        ticket.sent ? " (brain late)" : " (no brain stream)"));
   }
   const std::string text = WriteCommands(commands, synch);
+  if (!synch) {
+    // Real time: when the next cycle already began, these commands would
+    // be executed in it, on top of that cycle's own: drop them.
+    absl::StatusOr<bool> new_cycle = server_.PollForNewCycle();
+    if (!new_cycle.ok()) return new_cycle.status();
+    if (*new_cycle) {
+      stats_.RecordStaleDecision();
+      Log(LogLevel::kDebug, absl::StrCat("dropped the decision for cycle ", cycle_,
+                                         ": the next cycle already began"));
+      previous_sent_.Clear();
+      previous_was_fallback_ = !from_brain;
+      have_previous_ = true;
+      return absl::OkStatus();
+    }
+  }
   if (!text.empty()) {
     if (absl::Status s = server_.Send(text); !s.ok()) {
       Log(LogLevel::kWarning, absl::StrCat("sending commands failed: ", s.message()));

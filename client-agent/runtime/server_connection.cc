@@ -147,6 +147,26 @@ absl::StatusOr<std::optional<ServerMessage>> ServerConnection::Next(int timeout_
   }
 }
 
+absl::StatusOr<bool> ServerConnection::PollForNewCycle() {
+  if (!socket_) return absl::FailedPreconditionError("not connected");
+  while (true) {
+    auto datagram = socket_->Receive(0);
+    if (!datagram.ok()) return datagram.status();
+    if (!*datagram) break;
+    std::optional<ServerMessage> message = Parse(**datagram);
+    if (!message) continue;
+    if (message->has_change_player_type()) {
+      *init_params_.add_changes() = message->change_player_type();
+    }
+    Track(*message);
+    pending_.push_back(std::move(*message));
+  }
+  for (const ServerMessage& m : pending_) {
+    if (m.has_sense_body()) return true;
+  }
+  return false;
+}
+
 absl::Status ServerConnection::Send(std::string_view text) {
   if (!socket_) return absl::FailedPreconditionError("not connected");
   if (LogEnabled(LogLevel::kDebug)) Log(LogLevel::kDebug, ">> " + std::string(text));

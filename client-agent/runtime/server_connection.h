@@ -52,6 +52,10 @@ class ServerConnection {
 
   absl::Status Connect();
   absl::StatusOr<std::optional<brain::v1::ServerMessage>> Next(int timeout_ms);
+  // Reads whatever datagrams are waiting, without blocking, into the queue
+  // Next() serves first; true when one of the queued messages is a
+  // sense_body (a new cycle has begun).
+  absl::StatusOr<bool> PollForNewCycle();
   absl::Status Send(std::string_view text);
   void Bye();
 

@@ -57,6 +57,7 @@ std::string Stats::SummaryJson() const {
       "  \"brain_decisions_after_reconnect\": %d,\n"
       "  \"triggers\": {\"think\": %d, \"see\": %d, \"sense_body_timeout\": %d},\n"
       "  \"skipped_cycles\": %d,\n"
+      "  \"stale_decisions_dropped\": %d,\n"
       "  \"brain_streams_opened\": %d,\n"
       "  \"reconnects\": %d,\n"
       "  \"resumed_acks\": %d,\n"
@@ -64,9 +65,9 @@ std::string Stats::SummaryJson() const {
       "  \"round_trip_ms\": {\"p50\": %.3f, \"p95\": %.3f, \"p99\": %.3f, \"max\": %.3f}\n"
       "}\n",
       decisions_, brain_decisions(), fallbacks_, brain_after_reconnect_, by_think_, by_see_,
-      by_sense_body_timeout_, skipped_cycles_, brain_.streams_opened, brain_.reconnects,
-      brain_.resumed_acks, brain_.late_dropped, Percentile(0.50), Percentile(0.95),
-      Percentile(0.99), max_ms_);
+      by_sense_body_timeout_, skipped_cycles_, stale_decisions_, brain_.streams_opened,
+      brain_.reconnects, brain_.resumed_acks, brain_.late_dropped, Percentile(0.50),
+      Percentile(0.95), Percentile(0.99), max_ms_);
 }
 
 std::string Stats::SummaryLine() const {

@@ -36,6 +36,9 @@ class Stats {
   // Real-time mode: a sense_body came before the previous cycle was decided
   // (its see-wait had not run out), so that cycle got no commands.
   void RecordSkippedCycle() { ++skipped_cycles_; }
+  // Real-time mode: a decision finished after the next cycle began and was
+  // not sent.
+  void RecordStaleDecision() { ++stale_decisions_; }
   void SetBrainCounters(const BrainCounters& counters) { brain_ = counters; }
 
   int64_t decisions() const { return decisions_; }
@@ -57,6 +60,7 @@ class Stats {
   int64_t by_see_ = 0;
   int64_t by_sense_body_timeout_ = 0;
   int64_t skipped_cycles_ = 0;
+  int64_t stale_decisions_ = 0;
   double max_ms_ = 0;
   BrainCounters brain_;
 };

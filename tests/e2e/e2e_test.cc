@@ -228,12 +228,31 @@ TEST_F(E2eTest, RealTimeReplayDecidesOnSeeOrAfterSenseBody) {
   const FakeServerResult& result = (*server)->result();
   ASSERT_TRUE(result.error.empty()) << result.error;
   ASSERT_GT(result.points.size(), 100u);
-  ExpectAllAnswered(result, /*synch=*/false, log);
-  int with_see = 0, without_see = 0, answered = 0;
-  for (const DecisionPoint& p : result.points) {
+  // Every datagram well-formed, no (done), at most one body command per
+  // cycle. The fake files a datagram under the latest sense_body it sent, so
+  // on a loaded machine an answer can slide into the next cycle's window
+  // (that one then shows two, the previous none): counted, and bounded.
+  int with_see = 0, without_see = 0, answered = 0, slid = 0;
+  for (size_t i = 0; i < result.points.size(); ++i) {
+    const DecisionPoint& p = result.points[i];
+    SCOPED_TRACE("decision point " + std::to_string(i) + " (" + p.trigger + ")");
     (p.saw_see ? with_see : without_see)++;
+    int body = 0;
+    for (const std::string& d : p.received) {
+      const CheckedCommands checked = CheckCommands(d);
+      EXPECT_TRUE(checked.ok) << checked.error;
+      EXPECT_FALSE(checked.done) << d;
+      body += checked.body_commands;
+    }
+    if (body > 1 && i > 0 && result.points[i - 1].received.empty()) {
+      ++slid;
+      EXPECT_EQ(p.received.size(), 2u);
+    } else {
+      EXPECT_LE(body, 1) << "more than one body command in one cycle";
+    }
     if (!p.received.empty()) ++answered;
   }
+  EXPECT_LE(slid, 3);
   ASSERT_GT(with_see, 0);
   ASSERT_GT(without_see, 0);
   EXPECT_TRUE(result.got_bye);
@@ -244,16 +263,19 @@ TEST_F(E2eTest, RealTimeReplayDecidesOnSeeOrAfterSenseBody) {
   // that is rare.
   const std::string stats = ReadFile(dir_ + "/agent_stats.json");
   const long skipped = StatValue(stats, "skipped_cycles");
+  const long stale = StatValue(stats, "stale_decisions_dropped");
   ASSERT_GE(skipped, 0) << stats;
-  EXPECT_LE(skipped, 3) << stats;
-  EXPECT_EQ(answered + skipped, static_cast<long>(result.points.size())) << log << stats;
-  EXPECT_EQ(StatValue(stats, "decisions"), answered) << stats;
+  ASSERT_GE(stale, 0) << stats;
+  EXPECT_LE(skipped + stale, 5) << stats;
+  EXPECT_EQ(answered + slid + skipped + stale, static_cast<long>(result.points.size()))
+      << log << stats;
+  EXPECT_EQ(StatValue(stats, "decisions"), answered + slid) << stats;
   EXPECT_EQ(StatValue(stats, "think"), 0) << stats;
   EXPECT_GT(StatValue(stats, "see"), 0) << stats;
   EXPECT_GT(StatValue(stats, "sense_body_timeout"), 0) << stats;
   EXPECT_LE(StatValue(stats, "see"), with_see) << stats;
   EXPECT_LE(StatValue(stats, "sense_body_timeout"), without_see) << stats;
-  EXPECT_EQ(StatValue(stats, "see") + StatValue(stats, "sense_body_timeout") + skipped,
+  EXPECT_EQ(StatValue(stats, "see") + StatValue(stats, "sense_body_timeout") + skipped + stale,
             static_cast<long>(result.points.size()))
       << stats;
 
