@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <regex>
 #include <string>
@@ -92,6 +94,15 @@ void ExpectAllAnswered(const FakeServerResult& result, bool synch, const std::st
 class E2eTest : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = MakeTempDir("ss2d_e2e_"); }
+  // Logs stay for a failed test (its messages name them).
+  void TearDown() override {
+    if (!HasFailure()) {
+      std::error_code ignored;
+      std::filesystem::remove_all(dir_, ignored);
+    } else {
+      std::printf("e2e files kept in %s\n", dir_.c_str());
+    }
+  }
   std::string dir_;
 };
 
