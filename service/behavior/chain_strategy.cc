@@ -107,6 +107,17 @@ bool ChainStrategy::ShouldIntercept(const DecisionContext& ctx) const {
   const InterceptResult& me = ctx.intercept().self();
   if (!me.reachable()) return false;
   if (ChaserUnum(ctx) == w.self.unum) return true;
+  // Nobody of ours controls the ball: within chase_tolerance of the fastest
+  // teammate, go too when they would get it first or it is in our half.
+  int others = InterceptResult::kNever;
+  const auto& all = ctx.intercept().teammates();
+  for (size_t i = 0; i < w.teammates.size() && i < all.size(); ++i) {
+    if (!w.teammates[i].goalie) others = std::min(others, all[i].cycles);
+  }
+  if (others > 0 && me.cycles <= others + config_.chase_tolerance &&
+      (ctx.TheirCycles() <= others || w.ball.pos.x < 0.0)) {
+    return true;
+  }
   // Press with a second player when they get the ball in our third.
   if (w.ball.pos.x < config_.press_x && ctx.TheirCycles() < ctx.OurCycles()) {
     int faster = 0;

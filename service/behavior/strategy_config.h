@@ -52,6 +52,9 @@ struct StrategyConfig {
   double position_dist_thr = 1.0;
   // A player farther than this from the ball recovers stamina (metres).
   double far_from_play_dist = 35.0;
+  // A player within this many cycles of our fastest chases too when the
+  // ball is contested (one chaser let helios dribble through).
+  int chase_tolerance = 1;
   // A second player presses the ball in our third (ball x below this).
   double press_x = -20.0;
   // Wall-clock budget of one on-ball search (ms); the decision's own

@@ -34,9 +34,11 @@ struct GoalieOptions {
   double catch_area_margin = 0.5;
   // Guard spot: share of the ball's distance from the goal centre, within
   // [min_guard_dist, max_guard_dist] of it.
-  double guard_share = 0.12;
-  double min_guard_dist = 1.5;
-  double max_guard_dist = 6.0;
+  // (0.12 / 6 m let 15 m shots past the goalie in the first matches vs
+  // helios-base; 0.25 / 8 m covers the near post.)
+  double guard_share = 0.25;
+  double min_guard_dist = 2.0;
+  double max_guard_dist = 8.0;
   // After a catch: move to (after_catch_x, +-after_catch_y).
   double after_catch_x = -40.0;
   double after_catch_y = 12.0;
