@@ -19,7 +19,9 @@
 
 namespace ss2d {
 
-inline constexpr char kDefaultStrategyName[] = "chain";
+// The strategy a session gets when its Hello names none: "rules" plays
+// better than "chain" so far against helios-base (docs/TEAM.md).
+inline constexpr char kDefaultStrategyName[] = "rules";
 
 std::unique_ptr<Strategy> MakeStrategy(const std::string& name, const StrategyConfig& config = {});
 std::vector<std::string> StrategyNames();

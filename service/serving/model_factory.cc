@@ -1,6 +1,7 @@
 #include "service/serving/model_factory.h"
 
 #include "service/behavior/baseline_strategy.h"
+#include "service/behavior/strategy_factory.h"
 #include "service/world/fullstate_world_model.h"
 #include "service/world/perception/perception_world_model.h"
 
@@ -12,8 +13,11 @@ absl::StatusOr<std::unique_ptr<WorldModel>> MakeWorldModelFor(const brain::v1::H
   return MakePerceptionWorldModel();
 }
 
-absl::StatusOr<std::unique_ptr<Strategy>> MakeStrategyFor(const brain::v1::Hello& /*hello*/) {
-  // Only the baseline exists so far; every name gets it.
+absl::StatusOr<std::unique_ptr<Strategy>> MakeStrategyFor(const brain::v1::Hello& hello) {
+  // Hello.strategy names one of MakeStrategy's ("chain", "rules",
+  // "baseline"); "" and unknown names get the default strategy.
+  if (std::unique_ptr<Strategy> named = MakeStrategy(hello.strategy())) return named;
+  if (std::unique_ptr<Strategy> fallback = MakeStrategy(kDefaultStrategyName)) return fallback;
   return MakeBaselineStrategy();
 }
 

@@ -3,7 +3,7 @@
 //
 // World model: perception (service/world/perception) by default; the
 // fullstate model when Hello.use_fullstate is set. Strategy: Hello.strategy
-// names one; "" and unknown names get the baseline (HelloAck.strategy tells
+// names one; "" and unknown names get kDefaultStrategyName (HelloAck.strategy tells
 // the proxy which one it got). Stateless; thread-safe.
 #ifndef SS2D_SERVICE_SERVING_MODEL_FACTORY_H_
 #define SS2D_SERVICE_SERVING_MODEL_FACTORY_H_
