@@ -3,8 +3,11 @@ set(SS2D_PROTOS
     ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/params.proto
     ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/sensors.proto
     ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/commands.proto
-    ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/session.proto)
-set(SS2D_GRPC_PROTOS ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/session.proto)
+    ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/session.proto
+    ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/admin.proto)
+set(SS2D_GRPC_PROTOS
+    ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/session.proto
+    ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/admin.proto)
 
 set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${GEN_DIR})

@@ -1,5 +1,8 @@
-// ss2d-brain: the decision server. Serves PlayerSession on --listen until
-// SIGINT or SIGTERM, then shuts down gracefully (--shutdown_grace).
+// ss2d-brain: the decision server. Serves PlayerSession (and BrainAdmin,
+// health, reflection) on --listen until SIGINT or SIGTERM, then shuts down
+// gracefully (--shutdown_grace). Operations flags: --admin_token (or
+// SS2D_ADMIN_TOKEN), --tls_cert/--tls_key, --metrics_listen,
+// --decision_trace; see docs/OPERATIONS.md.
 #include <pthread.h>
 
 #include <csignal>
@@ -30,6 +33,18 @@ ABSL_FLAG(absl::Duration, max_decision_time, absl::Milliseconds(100),
 ABSL_FLAG(std::string, world_trace, "",
           "if set, an existing directory: each session writes <team>_<unum>.jsonl there, one "
           "world-model estimate per decision in server global coordinates");
+ABSL_FLAG(std::string, admin_token, "",
+          "token the BrainAdmin service requires (metadata 'authorization: Bearer <token>'); "
+          "empty: the SS2D_ADMIN_TOKEN environment variable; neither: admin disabled");
+ABSL_FLAG(std::string, tls_cert, "", "PEM certificate chain: serve TLS (needs --tls_key)");
+ABSL_FLAG(std::string, tls_key, "", "PEM private key for --tls_cert");
+ABSL_FLAG(std::string, metrics_listen, "",
+          "serve Prometheus GET /metrics on host:port (or port, on 127.0.0.1); empty: off");
+ABSL_FLAG(std::string, decision_trace, "",
+          "if set, a file: one JSON line per decision (stages in us, nodes, depth); read it "
+          "with tools/report/ss2d-report");
+ABSL_FLAG(bool, health, true, "serve grpc.health.v1.Health");
+ABSL_FLAG(bool, reflection, true, "serve gRPC server reflection");
 ABSL_FLAG(absl::Duration, shutdown_grace, absl::Seconds(2),
           "on SIGINT/SIGTERM, how long open streams get before they are cancelled");
 
@@ -54,6 +69,19 @@ int main(int argc, char** argv) {
   options.registry.idle_timeout = absl::GetFlag(FLAGS_idle_timeout);
   options.service.max_open_streams = absl::GetFlag(FLAGS_max_streams);
   options.service.timing.max_budget = absl::GetFlag(FLAGS_max_decision_time);
+  options.admin.token = ss2d::serving::AdminTokenFrom(absl::GetFlag(FLAGS_admin_token));
+  options.tls_cert_file = absl::GetFlag(FLAGS_tls_cert);
+  options.tls_key_file = absl::GetFlag(FLAGS_tls_key);
+  options.metrics_listen = absl::GetFlag(FLAGS_metrics_listen);
+  options.decision_trace_file = absl::GetFlag(FLAGS_decision_trace);
+  options.enable_health = absl::GetFlag(FLAGS_health);
+  options.enable_reflection = absl::GetFlag(FLAGS_reflection);
+  if (options.admin.token.empty()) {
+    std::fprintf(stderr, "ss2d-brain: no admin token: the BrainAdmin service is disabled\n");
+  } else if (options.tls_cert_file.empty()) {
+    std::fprintf(stderr,
+                 "ss2d-brain: note: the admin token travels in plaintext (no --tls_cert)\n");
+  }
 
   ss2d::serving::SessionFactories factories = ss2d::serving::DefaultSessionFactories();
   factories.world_trace_dir = absl::GetFlag(FLAGS_world_trace);
@@ -75,6 +103,9 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("ss2d-brain listening on %s\n", (*server)->address().c_str());
+  if ((*server)->metrics_port() != 0) {
+    std::printf("ss2d-brain metrics on port %d (GET /metrics)\n", (*server)->metrics_port());
+  }
   std::fflush(stdout);
 
   ss2d::serving::BrainServer* brain = server->get();

@@ -1,9 +1,15 @@
-# service/serving: the gRPC session service, session registry, request checks.
+# service/serving: the gRPC session service, session registry, request checks,
+# and the operations side: admin service, metrics, Prometheus endpoint, trace.
 ss2d_library(ss2d_serving
   SRCS
+    admin_service.cc
     brain_service.cc
+    decision_trace.cc
     executor.cc
+    metrics.cc
+    metrics_http_server.cc
     model_factory.cc
+    prometheus_text.cc
     proto_convert.cc
     request_validator.cc
     server.cc
@@ -11,4 +17,4 @@ ss2d_library(ss2d_serving
     session_registry.cc
   DEPS ss2d_world ss2d_perception ss2d_behavior ss2d_proto ss2d_params
     absl::flags absl::status absl::statusor absl::strings absl::synchronization absl::time
-    absl::flat_hash_map absl::hash absl::any_invocable gRPC::grpc++ Threads::Threads)
+    absl::flat_hash_map absl::hash absl::any_invocable gRPC::grpc++ gRPC::grpc++_reflection Threads::Threads)

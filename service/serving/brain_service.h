@@ -16,9 +16,15 @@
 // took the session over). A stream that closes leaves its session in the
 // registry, so a reconnecting proxy resumes it.
 //
-// Ownership: the registry and the executor are not owned and must outlive
-// the service and every stream it started (shut the grpc::Server down, then
-// destroy the executor, then the service). Thread-safe.
+// Profiling: every decision's stages (metrics.h) are measured from the read
+// of its request to the end of the write of its answer, then recorded into
+// its session's histograms and its series' (match_id, team, strategy), and
+// written to the decision trace when there is one. Streams that end with an
+// error are counted by code.
+//
+// Ownership: the registry, the executor, the metrics and the trace are not
+// owned and must outlive the service and every stream it started (shut the
+// grpc::Server down, then destroy the executor, then the service). Thread-safe.
 #ifndef SS2D_SERVICE_SERVING_BRAIN_SERVICE_H_
 #define SS2D_SERVICE_SERVING_BRAIN_SERVICE_H_
 
@@ -27,7 +33,9 @@
 
 #include "absl/status/status.h"
 #include "grpcpp/grpcpp.h"
+#include "service/serving/decision_trace.h"
 #include "service/serving/executor.h"
+#include "service/serving/metrics.h"
 #include "service/serving/request_validator.h"
 #include "service/serving/session.h"
 #include "service/serving/session_registry.h"
@@ -58,7 +66,10 @@ class BrainService final : public brain::v1::PlayerSession::CallbackService {
     bool log_stream_errors = true;
   };
 
-  BrainService(Options options, SessionRegistry* registry, Executor* executor);
+  // `metrics` may be null (then decisions are not profiled), and so may
+  // `trace` (no decision trace).
+  BrainService(Options options, SessionRegistry* registry, Executor* executor,
+               MetricsRegistry* metrics = nullptr, DecisionTraceWriter* trace = nullptr);
 
   grpc::ServerBidiReactor<brain::v1::AgentMessage, brain::v1::BrainMessage>* Play(
       grpc::CallbackServerContext* context) override;
@@ -75,6 +86,8 @@ class BrainService final : public brain::v1::PlayerSession::CallbackService {
   const Options options_;
   SessionRegistry* const registry_;
   Executor* const executor_;
+  MetricsRegistry* const metrics_;
+  DecisionTraceWriter* const trace_;
   std::atomic<int64_t> open_streams_{0};
   std::atomic<int64_t> decisions_answered_{0};
   std::atomic<int64_t> streams_rejected_{0};

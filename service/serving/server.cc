@@ -1,10 +1,15 @@
 #include "service/serving/server.h"
 
 #include <chrono>
+#include <fstream>
+#include <sstream>
 #include <utility>
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "grpcpp/ext/proto_server_reflection_plugin.h"
+#include "grpcpp/health_check_service_interface.h"
+#include "service/serving/prometheus_text.h"
 
 namespace ss2d::serving {
 namespace {
@@ -14,6 +19,33 @@ std::string HostOf(const std::string& address) {
   const size_t colon = address.rfind(':');
   return colon == std::string::npos ? address : address.substr(0, colon);
 }
+
+absl::StatusOr<std::string> ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::InvalidArgumentError(absl::StrCat("cannot read ", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> Credentials(const ServerOptions& options) {
+  if (options.tls_cert_file.empty() && options.tls_key_file.empty()) {
+    return grpc::InsecureServerCredentials();
+  }
+  if (options.tls_cert_file.empty() || options.tls_key_file.empty()) {
+    return absl::InvalidArgumentError("TLS needs both a certificate and a key file");
+  }
+  absl::StatusOr<std::string> cert = ReadFile(options.tls_cert_file);
+  if (!cert.ok()) return cert.status();
+  absl::StatusOr<std::string> key = ReadFile(options.tls_key_file);
+  if (!key.ok()) return key.status();
+  grpc::SslServerCredentialsOptions ssl;
+  ssl.pem_key_cert_pairs.push_back({*std::move(key), *std::move(cert)});
+  return grpc::SslServerCredentials(ssl);
+}
+
+constexpr char kPlayerSessionService[] = "ss2d.brain.v1.PlayerSession";
+constexpr char kAdminService[] = "ss2d.brain.v1.BrainAdmin";
 
 }  // namespace
 
@@ -31,16 +63,41 @@ absl::StatusOr<std::unique_ptr<BrainServer>> BrainServer::Start(ServerOptions op
   if (workers <= 0) workers = static_cast<int>(std::thread::hardware_concurrency());
   if (workers <= 0) workers = 2;
 
+  absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> credentials = Credentials(options);
+  if (!credentials.ok()) return credentials.status();
+
   std::unique_ptr<BrainServer> server(new BrainServer());
+  // Until the gRPC server runs, a failed start has nothing to shut down.
+  auto abandon = [&server] {
+    absl::MutexLock lock(&server->shutdown_mu_);
+    server->shutdown_started_ = true;
+    server->shut_down_.Notify();
+  };
   server->registry_ =
       std::make_unique<SessionRegistry>(std::move(options.registry), std::move(factories));
+  server->metrics_ = std::make_unique<MetricsRegistry>(options.metrics);
+  if (!options.decision_trace_file.empty()) {
+    absl::StatusOr<std::unique_ptr<DecisionTraceWriter>> trace =
+        DecisionTraceWriter::Open(options.decision_trace_file, {});
+    if (!trace.ok()) {
+      abandon();
+      return trace.status();
+    }
+    server->trace_ = *std::move(trace);
+  }
   server->executor_ = std::make_unique<Executor>(workers);
   server->service_ = std::make_unique<BrainService>(
-      std::move(options.service), server->registry_.get(), server->executor_.get());
+      std::move(options.service), server->registry_.get(), server->executor_.get(),
+      server->metrics_.get(), server->trace_.get());
+  server->admin_ = std::make_unique<AdminService>(options.admin, server->registry_.get(),
+                                                  server->metrics_.get(), server->service_.get());
+
+  // Both are process-wide switches, read by the ServerBuilder.
+  grpc::EnableDefaultHealthCheckService(options.enable_health);
+  if (options.enable_reflection) grpc::reflection::InitProtoReflectionServerBuilderPlugin();
 
   grpc::ServerBuilder builder;
-  builder.AddListeningPort(options.listen_address, grpc::InsecureServerCredentials(),
-                           &server->port_);
+  builder.AddListeningPort(options.listen_address, *credentials, &server->port_);
   builder.SetMaxReceiveMessageSize(options.max_message_bytes);
   builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIME_MS,
                              static_cast<int>(absl::ToInt64Milliseconds(options.keepalive_time)));
@@ -48,17 +105,31 @@ absl::StatusOr<std::unique_ptr<BrainServer>> BrainServer::Start(ServerOptions op
       GRPC_ARG_KEEPALIVE_TIMEOUT_MS,
       static_cast<int>(absl::ToInt64Milliseconds(options.keepalive_timeout)));
   builder.RegisterService(server->service_.get());
+  builder.RegisterService(server->admin_.get());
   server->server_ = builder.BuildAndStart();
   if (server->server_ == nullptr || server->port_ == 0) {
     server->server_.reset();
-    {
-      absl::MutexLock lock(&server->shutdown_mu_);
-      server->shutdown_started_ = true;
-    }
-    server->shut_down_.Notify();
+    abandon();
     return absl::UnavailableError(absl::StrCat("cannot listen on ", options.listen_address));
   }
   server->address_ = absl::StrCat(HostOf(options.listen_address), ":", server->port_);
+  if (grpc::HealthCheckServiceInterface* health = server->server_->GetHealthCheckService()) {
+    health->SetServingStatus(true);
+    health->SetServingStatus(kPlayerSessionService, true);
+    health->SetServingStatus(kAdminService, !options.admin.token.empty());
+  }
+  if (!options.metrics_listen.empty()) {
+    MetricsHttpServer::Options http;
+    http.listen = options.metrics_listen;
+    BrainServer* self = server.get();
+    absl::StatusOr<std::unique_ptr<MetricsHttpServer>> metrics_http =
+        MetricsHttpServer::Start(http, [self] { return self->RenderMetrics(); });
+    if (!metrics_http.ok()) {
+      server->Shutdown(absl::ZeroDuration());
+      return metrics_http.status();
+    }
+    server->metrics_http_ = *std::move(metrics_http);
+  }
 
   BrainServer* self = server.get();
   const absl::Duration period = options.janitor_period;
@@ -81,6 +152,10 @@ void BrainServer::Shutdown(absl::Duration grace) {
     Wait();
     return;
   }
+  // Load balancers and probes see NOT_SERVING while the streams drain.
+  if (grpc::HealthCheckServiceInterface* health = server_->GetHealthCheckService()) {
+    health->SetServingStatus(false);
+  }
   // Streams get `grace` to end, then gRPC cancels them; this returns once
   // every call is over (our reactors finish on cancel without waiting for
   // a running decision).
@@ -90,7 +165,17 @@ void BrainServer::Shutdown(absl::Duration grace) {
   if (janitor_.joinable()) janitor_.join();
   // Runs what is still queued; finished streams only drop the results.
   executor_.reset();
+  // Every answer is written or dropped by now: the last lines are final.
+  if (metrics_http_ != nullptr) metrics_http_->Stop();
+  if (trace_ != nullptr) trace_->Close();
   shut_down_.Notify();
+}
+
+std::string BrainServer::RenderMetrics() const {
+  BrainGauges gauges;
+  gauges.sessions = registry_->size();
+  gauges.open_streams = service_->open_streams();
+  return RenderPrometheus(metrics_->Take(), gauges);
 }
 
 BrainServer::~BrainServer() {

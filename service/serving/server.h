@@ -1,6 +1,10 @@
 // BrainServer: the running brain, a grpc::Server with the BrainService, its
 // SessionRegistry, the decision Executor and a janitor thread that drops
-// idle sessions.
+// idle sessions; beside them the operations equipment: the BrainAdmin
+// service (admin_service.h), gRPC health checking (grpc.health.v1, SERVING
+// until Shutdown starts) and server reflection, TLS when a certificate is
+// given, decision metrics with an optional Prometheus endpoint
+// (metrics_http_server.h) and an optional decision trace file.
 //
 // Start() binds and serves; port() reports the bound port (useful with
 // port 0). Shutdown(grace) stops taking calls, gives open streams `grace` to
@@ -20,8 +24,12 @@
 #include "absl/synchronization/notification.h"
 #include "absl/time/time.h"
 #include "grpcpp/grpcpp.h"
+#include "service/serving/admin_service.h"
 #include "service/serving/brain_service.h"
+#include "service/serving/decision_trace.h"
 #include "service/serving/executor.h"
+#include "service/serving/metrics.h"
+#include "service/serving/metrics_http_server.h"
 #include "service/serving/session.h"
 #include "service/serving/session_registry.h"
 
@@ -42,6 +50,23 @@ struct ServerOptions {
   absl::Duration janitor_period = absl::Seconds(30);
   SessionRegistry::Options registry;
   BrainService::Options service;
+
+  // PEM files of the server's certificate chain and private key: TLS on the
+  // listening port when both are set (one without the other is an error);
+  // plaintext when neither is.
+  std::string tls_cert_file;
+  std::string tls_key_file;
+  // BrainAdmin; an empty token disables it (PERMISSION_DENIED).
+  AdminService::Options admin;
+  // grpc.health.v1.Health and grpc.reflection.v1alpha.ServerReflection.
+  bool enable_health = true;
+  bool enable_reflection = true;
+  MetricsRegistry::Options metrics;
+  // Prometheus GET /metrics on this "host:port" (or "port", on 127.0.0.1);
+  // empty: no endpoint.
+  std::string metrics_listen;
+  // A JSON-lines file of every decision (decision_trace.h); empty: none.
+  std::string decision_trace_file;
 };
 
 class BrainServer {
@@ -63,6 +88,11 @@ class BrainServer {
 
   SessionRegistry& registry() { return *registry_; }
   const BrainService& service() const { return *service_; }
+  const MetricsRegistry& metrics() const { return *metrics_; }
+  // The Prometheus endpoint's bound port, 0 without one.
+  int metrics_port() const { return metrics_http_ == nullptr ? 0 : metrics_http_->port(); }
+  // The /metrics text right now.
+  std::string RenderMetrics() const;
 
  private:
   BrainServer() = default;
@@ -70,9 +100,13 @@ class BrainServer {
   int port_ = 0;
   std::string address_;
   std::unique_ptr<SessionRegistry> registry_;
+  std::unique_ptr<MetricsRegistry> metrics_;
+  std::unique_ptr<DecisionTraceWriter> trace_;
   std::unique_ptr<Executor> executor_;
   std::unique_ptr<BrainService> service_;
+  std::unique_ptr<AdminService> admin_;
   std::unique_ptr<grpc::Server> server_;
+  std::unique_ptr<MetricsHttpServer> metrics_http_;
   absl::Notification stop_janitor_;
   std::thread janitor_;
 

@@ -53,6 +53,7 @@ absl::StatusOr<std::unique_ptr<Session>> Session::Create(SessionKey key, std::st
   session->hello_ = hello;
   session->world_model_ = *std::move(world_model);
   session->strategy_ = *std::move(strategy);
+  session->SetInfo(hello, session->strategy_->name());
   if (!factories.world_trace_dir.empty()) {
     // A trace that cannot be opened is reported, not fatal: play goes on.
     if (absl::Status st =
@@ -85,14 +86,17 @@ absl::Status Session::Resume(const pb::Hello& hello) {
   }
   if (world_model != nullptr) world_model_ = std::move(world_model);
   hello_ = hello;
+  SetInfo(hello_, strategy_->name());
   return absl::OkStatus();
 }
 
 absl::StatusOr<pb::Decision> Session::Decide(uint64_t owner, const pb::DecisionRequest& request,
                                              SteadyClock::time_point received,
-                                             const DecisionTimingOptions& timing) {
-  const SteadyClock::time_point started = SteadyClock::now();
+                                             const DecisionTimingOptions& timing,
+                                             DecisionInfo* info) {
   absl::MutexLock lock(&mu_);
+  // After the lock: waiting for the session is part of the queueing.
+  const SteadyClock::time_point started = SteadyClock::now();
   if (!IsOwner(owner)) {
     return absl::AbortedError(
         absl::StrCat("session ", id_, " (", key_.ToString(), ") was taken over by a newer stream"));
@@ -116,11 +120,19 @@ absl::StatusOr<pb::Decision> Session::Decide(uint64_t owner, const pb::DecisionR
   decision.set_sequence(request.sequence());
   decision.set_cycle(request.cycle());
   *decision.mutable_commands() = ToProto(commands);
+  const SteadyClock::time_point built = SteadyClock::now();
   pb::DecisionTimings* timings = decision.mutable_timings();
   timings->set_queued_us(Micros(started - received));
   timings->set_world_update_us(Micros(updated - started));
   timings->set_decide_us(Micros(decided - updated));
-  timings->set_total_us(Micros(SteadyClock::now() - received));
+  timings->set_reply_us(Micros(built - decided));
+  timings->set_total_us(Micros(built - received));
+  timings->set_nodes_expanded(stats.nodes_expanded);
+  timings->set_depth_reached(stats.depth_reached);
+  if (info != nullptr) {
+    info->stats = stats;
+    info->strategy = strategy_->name();
+  }
   decisions_.fetch_add(1);
   return decision;
 }
@@ -141,9 +153,20 @@ void Session::Detach(uint64_t owner) {
   }
 }
 
+void Session::SetInfo(const pb::Hello& hello, std::string strategy) {
+  absl::MutexLock lock(&info_mu_);
+  strategy_name_ = std::move(strategy);
+  use_fullstate_ = hello.use_fullstate();
+}
+
 std::string Session::strategy_name() const {
-  absl::MutexLock lock(&mu_);
-  return strategy_->name();
+  absl::MutexLock lock(&info_mu_);
+  return strategy_name_;
+}
+
+bool Session::use_fullstate() const {
+  absl::MutexLock lock(&info_mu_);
+  return use_fullstate_;
 }
 
 }  // namespace ss2d::serving

@@ -8,8 +8,9 @@
 //
 // Thread-safety: all methods are thread-safe. Decide and Resume serialize
 // on the session's mutex (the world model and strategy are not
-// thread-safe); last_active() and attached() never block. Attach/Detach are
-// meant to be called by SessionRegistry under its own lock.
+// thread-safe); last_active(), attached(), strategy_name(), use_fullstate()
+// and metrics() never wait for a decision. Attach/Detach are meant to be
+// called by SessionRegistry under its own lock.
 #ifndef SS2D_SERVICE_SERVING_SESSION_H_
 #define SS2D_SERVICE_SERVING_SESSION_H_
 
@@ -26,6 +27,7 @@
 #include "absl/synchronization/mutex.h"
 #include "absl/time/time.h"
 #include "service/behavior/strategy.h"
+#include "service/serving/metrics.h"
 #include "service/world/perception/world_trace.h"
 #include "service/world/world_model.h"
 #include "ss2d/brain/v1/session.pb.h"
@@ -80,6 +82,13 @@ std::chrono::steady_clock::time_point DecisionDeadline(
     std::chrono::steady_clock::time_point received, int deadline_ms,
     const DecisionTimingOptions& options);
 
+// What Decide tells its caller beside the Decision.
+struct DecisionInfo {
+  DecisionStats stats;
+  // The strategy that decided.
+  std::string strategy;
+};
+
 class Session {
  public:
   using Clock = std::function<absl::Time()>;
@@ -101,12 +110,14 @@ class Session {
   absl::Status Resume(const brain::v1::Hello& hello) ABSL_LOCKS_EXCLUDED(mu_);
 
   // One decision: previous_sent -> OnCommandsSent, Update, Decide. `owner`
-  // is the token from Attach; `received` when the request arrived.
+  // is the token from Attach; `received` when the request arrived. Fills
+  // the Decision's timings (queued, world_update, decide, reply, total,
+  // nodes, depth) and, when given, `info`.
   absl::StatusOr<brain::v1::Decision> Decide(uint64_t owner,
                                              const brain::v1::DecisionRequest& request,
                                              std::chrono::steady_clock::time_point received,
-                                             const DecisionTimingOptions& timing)
-      ABSL_LOCKS_EXCLUDED(mu_);
+                                             const DecisionTimingOptions& timing,
+                                             DecisionInfo* info = nullptr) ABSL_LOCKS_EXCLUDED(mu_);
 
   // Ownership by streams (called by the registry under its lock). Attach
   // makes the caller the owner and returns its token; Detach(token) clears
@@ -117,7 +128,10 @@ class Session {
 
   const SessionKey& key() const { return key_; }
   const std::string& id() const { return id_; }
-  std::string strategy_name() const ABSL_LOCKS_EXCLUDED(mu_);
+  std::string strategy_name() const ABSL_LOCKS_EXCLUDED(info_mu_);
+  bool use_fullstate() const ABSL_LOCKS_EXCLUDED(info_mu_);
+  // This session's latency histograms (recorded by the streams using it).
+  const std::shared_ptr<StageHistograms>& metrics() const { return metrics_; }
   bool attached() const { return attached_.load(); }
   absl::Time last_active() const { return absl::FromUnixNanos(last_active_ns_.load()); }
   uint64_t decisions() const { return decisions_.load(); }
@@ -125,6 +139,7 @@ class Session {
  private:
   Session(SessionKey key, std::string id, const SessionFactories& factories, Clock clock);
   void Touch() { last_active_ns_.store(absl::ToUnixNanos(clock_())); }
+  void SetInfo(const brain::v1::Hello& hello, std::string strategy) ABSL_LOCKS_EXCLUDED(info_mu_);
 
   const SessionKey key_;
   const std::string id_;
@@ -135,6 +150,13 @@ class Session {
   std::atomic<bool> attached_{false};
   std::atomic<int64_t> last_active_ns_{0};
   std::atomic<uint64_t> decisions_{0};
+  const std::shared_ptr<StageHistograms> metrics_ = std::make_shared<StageHistograms>();
+
+  // What admin calls read without waiting for a decision (mu_ is held for
+  // a whole decision).
+  mutable absl::Mutex info_mu_;
+  std::string strategy_name_ ABSL_GUARDED_BY(info_mu_);
+  bool use_fullstate_ ABSL_GUARDED_BY(info_mu_) = false;
 
   mutable absl::Mutex mu_;
   brain::v1::Hello hello_ ABSL_GUARDED_BY(mu_);

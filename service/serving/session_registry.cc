@@ -104,6 +104,14 @@ size_t SessionRegistry::size() const {
   return sessions_.size();
 }
 
+std::vector<std::shared_ptr<Session>> SessionRegistry::Sessions() const {
+  absl::MutexLock lock(&mu_);
+  std::vector<std::shared_ptr<Session>> all;
+  all.reserve(sessions_.size());
+  for (const auto& [key, session] : sessions_) all.push_back(session);
+  return all;
+}
+
 std::shared_ptr<Session> SessionRegistry::Find(const SessionKey& key) const {
   absl::MutexLock lock(&mu_);
   auto it = sessions_.find(key);

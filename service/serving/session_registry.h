@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "absl/base/thread_annotations.h"
 #include "absl/container/flat_hash_map.h"
@@ -63,6 +64,8 @@ class SessionRegistry {
   int DropIdle() ABSL_LOCKS_EXCLUDED(mu_);
 
   size_t size() const ABSL_LOCKS_EXCLUDED(mu_);
+  // Every session, in no particular order.
+  std::vector<std::shared_ptr<Session>> Sessions() const ABSL_LOCKS_EXCLUDED(mu_);
   std::shared_ptr<Session> Find(const SessionKey& key) const ABSL_LOCKS_EXCLUDED(mu_);
 
  private:

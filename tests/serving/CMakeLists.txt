@@ -11,3 +11,34 @@ ss2d_test(serving_test
   LABELS serving)
 # BrainBinaryTest runs the real binary.
 add_dependencies(serving_test ss2d-brain)
+
+# Operations: admin service, metrics, Prometheus endpoint, health,
+# reflection, decision trace.
+ss2d_test(serving_ops_test
+  SRCS
+    metrics_test.cc
+    ops_test.cc
+  DEPS ss2d_serving
+  LABELS serving)
+
+# Python checks (stdlib only): the report tool, and the deployment files.
+# Exit code 77 = skipped (a tool they need is absent).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/deploy_check.py
+   AND EXISTS ${PROJECT_SOURCE_DIR}/tools/report/ss2d-report)
+  add_test(NAME report_tool_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_tool_test.py
+                   ${PROJECT_SOURCE_DIR}/tools/report/ss2d-report)
+  set_tests_properties(report_tool_test PROPERTIES LABELS "serving;tools")
+  add_test(NAME deploy_compose_config
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/deploy_check.py compose
+                   ${PROJECT_SOURCE_DIR})
+  add_test(NAME deploy_k8s_manifests
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/deploy_check.py k8s
+                   ${PROJECT_SOURCE_DIR})
+  add_test(NAME deploy_k8s_structure
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/deploy_check.py structure
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(deploy_compose_config deploy_k8s_manifests deploy_k8s_structure
+                       PROPERTIES LABELS "deploy" SKIP_RETURN_CODE 77)
+endif()
