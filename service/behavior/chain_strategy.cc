@@ -28,6 +28,7 @@ ChainStrategy::ChainStrategy(const StrategyConfig& config, std::unique_ptr<OnBal
       stamina_(config.stamina),
       support_(config.support),
       assigner_(config.marking),
+      press_(config.press),
       goalie_(config.goalie),
       executor_(config.kick, config.dribble, config.hold),
       view_(config.view) {}
@@ -237,6 +238,9 @@ BodyCmd ChainStrategy::FieldPlayer(const DecisionContext& ctx, const DecisionBud
       io.max_power =
           stamina_.LimitDashPower(w.self, ctx.type(), ctx.sp(), 100.0, RunUrgency::kCritical);
       return InterceptCmd(ctx, io);
+    }
+    if (press_.Role(ctx) == PressRole::kBlock) {
+      return GoTo(ctx, press_.BlockSpot(ctx), config_.block_dist_thr, RunUrgency::kCritical);
     }
     return Position(ctx, phase);
   }

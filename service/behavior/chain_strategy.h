@@ -6,7 +6,8 @@
 //   off the ball       DynamicFormation homes; SupportPositioner
 //                      (OffBallMovement) in attack; ProximityAssigner
 //                      (DefensiveAssigner) marking in defence;
-//                      InterceptSkill for the fastest of us; tackles
+//                      InterceptSkill for the fastest of us; PressPolicy
+//                      block of the dribble lane by the second; tackles
 //   set plays          SetPlay (taker, wait), one-kick plans
 //   goalie             Goalie
 //   every cycle        StaminaPolicy on every dash, ViewControl (neck +
@@ -67,6 +68,7 @@ class ChainStrategy : public Strategy {
   StaminaPolicy stamina_;
   SupportPositioner support_;
   ProximityAssigner assigner_;
+  PressPolicy press_;
   Goalie goalie_;
   OnBallExecutor executor_;
   ViewControl view_;

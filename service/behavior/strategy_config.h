@@ -22,6 +22,7 @@
 #include "service/behavior/team/dynamic_formation.h"
 #include "service/behavior/team/goalie.h"
 #include "service/behavior/team/off_ball_movement.h"
+#include "service/behavior/team/press_policy.h"
 #include "service/behavior/team/rule_based_planner.h"
 #include "service/behavior/team/set_play.h"
 
@@ -44,19 +45,25 @@ struct StrategyConfig {
   SetPlayOptions set_play;
   SupportOptions support;
   ProximityAssignerOptions marking;
+  PressOptions press;
   RuleBasedPlannerOptions rules;
   // The chain planner's config (service/chain); null = its defaults.
   std::shared_ptr<const chain::ChainConfig> chain;
 
   // Positioning run: arrival radius (metres).
   double position_dist_thr = 1.0;
+  // Arrival radius at the PressPolicy block spot (metres).
+  double block_dist_thr = 0.5;
   // A player farther than this from the ball recovers stamina (metres).
   double far_from_play_dist = 35.0;
   // A player within this many cycles of our fastest chases too when the
   // ball is contested (one chaser let helios dribble through).
   int chase_tolerance = 1;
-  // A second player presses the ball in our third (ball x below this).
-  double press_x = -20.0;
+  // A second player chases (intercepts) the ball they control when it is
+  // below this x (inside our penalty area); elsewhere in our half the
+  // second of us blocks the dribble lane instead (PressPolicy). (-20 sent
+  // two chasers after the ball and left the lane open.)
+  double press_x = -36.0;
   // Wall-clock budget of one on-ball search (ms); the decision's own
   // deadline is respected too. The brain's decision deadline is ~60 ms
   // in synch mode (synch_offset); 20 ms leaves room for 11 players on 2

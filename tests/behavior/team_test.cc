@@ -9,6 +9,7 @@
 #include "service/behavior/team/dynamic_formation.h"
 #include "service/behavior/team/goalie.h"
 #include "service/behavior/team/off_ball_movement.h"
+#include "service/behavior/team/press_policy.h"
 #include "service/behavior/team/rule_based_planner.h"
 #include "service/behavior/team/set_play.h"
 #include "service/physics/tackle_and_catch.h"
@@ -142,14 +143,55 @@ TEST_F(GoalieTest, MovesAfterTheCatchThenKicksOnce) {
   EXPECT_TRUE(kick.has_value());
 }
 
-TEST_F(GoalieTest, GuardsOnTheBallGoalLine) {
+TEST_F(GoalieTest, GuardsOnTheBisectorOfThePostsAngle) {
   const Vector2D ball(-30.0, 15.0);
   const Vector2D g = goalie_.GuardSpot(ball, mp_.server);
+  const double post = mp_.server.goal_width * 0.5;
+  const double to_low = (Vector2D(-52.5, -post) - ball).Angle();
+  const double to_high = (Vector2D(-52.5, post) - ball).Angle();
+  const double to_goalie = (g - ball).Angle();
+  // Equal angles to both posts seen from the ball.
+  EXPECT_NEAR(AngleDiff(to_goalie, to_low), -AngleDiff(to_goalie, to_high), 0.5);
+  EXPECT_GT(g.x, -52.5 + 3.0);  // advanced off the line
+  EXPECT_LT(g.x, -52.5 + 10.0);
+  // Not on the ball--centre line when the ball is wide (that leaves the
+  // near post open).
   const Vector2D goal(-52.5, 0.0);
-  const double cross = (g - goal).Cross(ball - goal);
-  EXPECT_NEAR(cross / (ball - goal).Length(), 0.0, 0.5);
-  EXPECT_GT(g.x, -52.5);
-  EXPECT_LT(g.Dist(goal), 7.0);
+  EXPECT_GT(std::fabs((g - goal).Cross(ball - goal)) / (ball - goal).Length(), 0.3);
+}
+
+TEST_F(GoalieTest, RunsAtAShotOnGoalEvenWhenADefenderIsNearer) {
+  WorldState w = PlayOn(1, {-49.0, 0.0}, 90.0, {-40.0, 6.0});
+  w.ball.vel = (Vector2D(-52.5, 1.0) - w.ball.pos).WithLength(2.5);
+  // A defender nearer the ball's path (the old rule left it to him).
+  w.teammates.push_back(Player(true, 2, {-43.0, 4.5}));
+  w.opponents.push_back(Player(false, 9, {-38.0, 7.0}));
+  DecisionContext ctx(w, models_);
+  EXPECT_TRUE(goalie_.ShotOnGoal(ctx));
+  std::optional<KickReport> kick;
+  const BodyCmd cmd = goalie_.Decide(ctx, 10, false, planner_, executor_, stamina_, &kick);
+  EXPECT_EQ(std::get_if<CatchCmd>(&cmd), nullptr);
+  // It moves (dash or turn toward the path), not toward the guard spot.
+  EXPECT_TRUE(std::holds_alternative<DashCmd>(cmd) || std::holds_alternative<TurnCmd>(cmd));
+  // A ball going wide is no shot.
+  WorldState wide = w;
+  wide.ball.vel = (Vector2D(-52.5, 15.0) - w.ball.pos).WithLength(2.5);
+  DecisionContext ctx_wide(wide, models_);
+  EXPECT_FALSE(goalie_.ShotOnGoal(ctx_wide));
+}
+
+TEST(DynamicFormationTest, BackLineStepsUpBehindTheBall) {
+  const MatchParams mp = DefaultParams();
+  DynamicFormation f;
+  for (double bx : {-25.0, -10.0, 0.0, 10.0}) {
+    WorldState w = PlayOn(2, {-36.0, -6.0}, 0.0, {bx, 0.0});
+    for (int u : {2, 3, 4, 5}) {
+      const Vector2D h = f.Home(u, w, TeamPhase::kDefend, mp.server);
+      EXPECT_LE(h.x, bx - f.options().line_behind_ball + 1.0 + 1e-9) << u << " ball " << bx;
+      EXPECT_GE(h.x, std::min(bx - f.options().max_line_gap, f.options().max_step_up_line_x) - 1e-9)
+          << u << " ball " << bx;
+    }
+  }
 }
 
 TEST(DefensiveAssignerTest, NearestFreeDefenderMarksTheMostDangerousOpponent) {
@@ -165,6 +207,48 @@ TEST(DefensiveAssignerTest, NearestFreeDefenderMarksTheMostDangerousOpponent) {
   EXPECT_EQ(m.opponent[6], -1);  // the chaser marks nobody
   EXPECT_LT(m.spot[2].Dist(Vector2D(-52.5, 0.0)), w.opponents[0].pos.Dist(Vector2D(-52.5, 0.0)));
   EXPECT_EQ(m.opponent[5], 1);
+}
+
+TEST(PressPolicyTest, SecondFastestBlocksTheDribbleLaneFastestChases) {
+  const MatchParams mp = DefaultParams();
+  SkillModels models(mp);
+  // An opponent on the ball in our half; #7 is next to it, self (#6) is
+  // second, #2 far behind.
+  const Vector2D ball(-20.0, 5.0);
+  WorldState w = PlayOn(6, {-27.0, 2.0}, 0.0, ball);
+  w.opponents.push_back(Player(false, 9, ball + Vector2D(0.4, 0.0)));
+  w.teammates.push_back(Player(true, 7, {-19.0, 7.0}));
+  w.teammates.push_back(Player(true, 2, {-40.0, -6.0}));
+  DecisionContext ctx(w, models);
+  PressPolicy press;
+  ASSERT_EQ(press.Role(ctx), PressRole::kBlock);
+  const Vector2D spot = press.BlockSpot(ctx);
+  const Vector2D goal(-52.5, 0.0);
+  // On the ball--goal line, goal-side of the ball, close to it.
+  EXPECT_NEAR((spot - ball).Cross(goal - ball) / (goal - ball).Length(), 0.0, 0.5);
+  EXPECT_LT(spot.x, ball.x);
+  EXPECT_LT(spot.Dist(ball), 4.0);
+  // The nearest chases; the third does nothing special.
+  WorldState w7 = PlayOn(7, {-19.0, 7.0}, 0.0, ball);
+  w7.opponents = w.opponents;
+  w7.teammates.push_back(Player(true, 6, {-27.0, 2.0}));
+  w7.teammates.push_back(Player(true, 2, {-40.0, -6.0}));
+  DecisionContext ctx7(w7, models);
+  EXPECT_EQ(press.Role(ctx7), PressRole::kChase);
+  WorldState w2 = PlayOn(2, {-40.0, -6.0}, 0.0, ball);
+  w2.opponents = w.opponents;
+  w2.teammates.push_back(Player(true, 6, {-27.0, 2.0}));
+  w2.teammates.push_back(Player(true, 7, {-19.0, 7.0}));
+  DecisionContext ctx2(w2, models);
+  EXPECT_EQ(press.Role(ctx2), PressRole::kNone);
+  // Their ball deep in their half: no block.
+  WorldState far = w;
+  far.ball.pos = Vector2D(30.0, 5.0);
+  far.opponents[0].pos = far.ball.pos + Vector2D(0.4, 0.0);
+  far.self.pos = Vector2D(22.0, 2.0);
+  far.teammates[0].pos = Vector2D(31.0, 7.0);
+  DecisionContext ctx_far(far, models);
+  EXPECT_EQ(press.Role(ctx_far), PressRole::kNone);
 }
 
 TEST(SupportTest, MovesOutOfABlockedLaneAndStaysOnside) {
@@ -223,6 +307,27 @@ TEST_F(PlannerTest, PassesAroundABlockAndDribblesIntoSpace) {
   EXPECT_TRUE(s.kind == OnBallAction::Kind::kPass || s.kind == OnBallAction::Kind::kClear ||
               s.kind == OnBallAction::Kind::kShoot);
   EXPECT_EQ(s.max_kicks, 1);
+}
+
+TEST_F(PlannerTest, PassesNeedALargerMarginOnThePerceptionModel) {
+  // A receiver 15 m away, an opponent slid along the lane: every pass safe
+  // under perception is safe on fullstate, and some fullstate passes are
+  // not taken under perception.
+  int full_only = 0;
+  for (double ox = 2.0; ox <= 16.0; ox += 0.5) {
+    WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+    w.teammates.push_back(Player(true, 9, {15.0, 0.0}));
+    w.opponents.push_back(Player(false, 6, {ox, 4.0}));
+    w.from_fullstate = true;
+    DecisionContext full_ctx(w, models_);
+    const bool full = planner_.BestPass(full_ctx, 3).has_value();
+    w.from_fullstate = false;
+    DecisionContext perc_ctx(w, models_);
+    const bool perc = planner_.BestPass(perc_ctx, 3).has_value();
+    EXPECT_TRUE(full || !perc) << "opponent x " << ox;
+    if (full && !perc) ++full_only;
+  }
+  EXPECT_GT(full_only, 0);
 }
 
 }  // namespace

@@ -22,9 +22,11 @@ namespace ss2d {
 struct TackleOptions {
   // Least success probability to tackle (HB Bhv_BasicTackle uses 0.8 in
   // general, lower in danger).
-  double min_probability = 0.8;
+  // (0.8 / 0.6 let helios dribble past our defenders in the first
+  // matches.)
+  double min_probability = 0.7;
   // Near our goal (ball x below danger_x) accept this (HB: 0.5-0.6).
-  double min_probability_danger = 0.6;
+  double min_probability_danger = 0.5;
   double danger_x = -36.0;  // our penalty area line
   // Tackle when the opponent reaches the ball this many cycles before us.
   int opponent_lead = 1;

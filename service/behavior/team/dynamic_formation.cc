@@ -87,6 +87,7 @@ Vector2D DynamicFormation::Home(int unum, const WorldState& w, TeamPhase phase,
                   (phase == TeamPhase::kDefend ? o.defend_shift : 0.0);
     if (phase != TeamPhase::kAttack || ball.x < 0.0)
       line = std::min(line, ball.x - o.line_behind_ball);
+    line = std::max(line, std::min(ball.x - o.max_line_gap, o.max_step_up_line_x));
     line = std::clamp(line, o.min_back_line_x, o.max_back_line_x);
     x = line + (role == Role::kSideBack ? 1.0 : 0.0);
   }

@@ -43,6 +43,12 @@ struct DynamicFormationOptions {
   // the ball is in our half or they attack; never deeper than
   // min_back_line_x, never above max_back_line_x.
   double line_behind_ball = 6.0;
+  // ... and at most this far behind it (a compact block that steps up:
+  // without it the line sat at min_back_line_x whenever the ball was in
+  // our half and helios dribbled into the 20 m in front of it).
+  double max_line_gap = 15.0;
+  // The step-up never takes the line above this x (metres).
+  double max_step_up_line_x = -15.0;
   double min_back_line_x = -44.0;
   double max_back_line_x = 5.0;
   // Onside: this far behind the offside line (metres).

@@ -19,7 +19,14 @@ bool InOurPenaltyArea(const Vector2D& p, const ServerParam& sp, double margin) {
 }  // namespace
 
 Vector2D Goalie::GuardSpot(const Vector2D& ball, const ServerParam& sp) const {
-  const Vector2D goal(-sp.pitch_length * 0.5, 0.0);
+  const double goal_x = -sp.pitch_length * 0.5;
+  const double post = sp.goal_width * 0.5;
+  // The bisector of the angle post1--ball--post2 meets the goal line at the
+  // point dividing the mouth in the ratio of the ball's post distances.
+  const double d_low = ball.Dist(Vector2D(goal_x, -post));
+  const double d_high = ball.Dist(Vector2D(goal_x, post));
+  const double t = d_low + d_high > 0.0 ? d_low / (d_low + d_high) : 0.5;
+  const Vector2D goal(goal_x, -post + 2.0 * post * t);
   const Vector2D to_ball = ball - goal;
   const double d = std::clamp(to_ball.Length() * options_.guard_share, options_.min_guard_dist,
                               options_.max_guard_dist);
@@ -27,6 +34,26 @@ Vector2D Goalie::GuardSpot(const Vector2D& ball, const ServerParam& sp) const {
   p.x = std::max(p.x, goal.x + 0.8);
   p.y = std::clamp(p.y, -sp.goal_width * 0.5, sp.goal_width * 0.5);
   return p;
+}
+
+bool Goalie::ShotOnGoal(const DecisionContext& ctx) const {
+  const WorldState& w = ctx.world();
+  const ServerParam& sp = ctx.sp();
+  const double goal_x = -sp.pitch_length * 0.5;
+  if (w.ball.vel.x >= -0.1) return false;
+  Vector2D pos = w.ball.pos;
+  Vector2D vel = w.ball.vel;
+  for (int i = 0; i < options_.shot_horizon; ++i) {
+    const Vector2D next = pos + vel;
+    if (next.x <= goal_x) {
+      const double f = (pos.x - goal_x) / std::max(1e-9, pos.x - next.x);
+      const double y = pos.y + (next.y - pos.y) * f;
+      return std::fabs(y) <= sp.goal_width * 0.5 + options_.shot_post_margin;
+    }
+    pos = next;
+    vel = vel * ctx.models().ball().decay();
+  }
+  return false;
 }
 
 std::optional<CatchCmd> Goalie::CatchNow(const DecisionContext& ctx,
@@ -104,7 +131,8 @@ BodyCmd Goalie::Decide(const DecisionContext& ctx, int elapsed, bool teammate_ki
     const InterceptResult& me = ctx.intercept().self();
     const bool first = me.reachable() && me.cycles <= ctx.intercept().teammate_cycles() &&
                        me.cycles < ctx.TheirCycles() + 2;
-    if (first && InOurPenaltyArea(me.ball_pos, sp, -options_.chase_area_margin)) {
+    const bool shot = me.reachable() && ShotOnGoal(ctx);
+    if ((first || shot) && InOurPenaltyArea(me.ball_pos, sp, -options_.chase_area_margin)) {
       InterceptSkillOptions io;
       io.max_power = stamina.LimitDashPower(self, ctx.type(), sp, 100.0, RunUrgency::kCritical);
       return InterceptCmd(ctx, io);

@@ -11,8 +11,11 @@
 //    `move` (goalie_max_moves = 2) to a spot inside the penalty area on the
 //    side with fewer opponents, wait, then kick -- the planner's safe pass
 //    or a long clearance (one kick: a second touch is a free_kick_fault);
-//  - otherwise stand on the ball--goal-centre line, nearer the goal the
-//    closer the ball.
+//  - a shot (the ball's path crosses our goal line inside the mouth):
+//    intercept it, whoever else might reach it;
+//  - otherwise stand on the bisector of the ball--posts angle, advanced
+//    toward the ball (narrowing the angle), nearer the goal the closer the
+//    ball.
 // Stateful (catch and move memory); one per goalie; not thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_TEAM_GOALIE_H_
 #define SS2D_SERVICE_BEHAVIOR_TEAM_GOALIE_H_
@@ -28,17 +31,23 @@
 namespace ss2d {
 
 struct GoalieOptions {
-  double min_catch_probability = 0.9;
+  // (0.9 let fast shots through the catch area in the first matches.)
+  double min_catch_probability = 0.5;
   // Keep this inside the penalty area lines for catching (metres; the
   // referee calls catch_fault outside).
   double catch_area_margin = 0.5;
-  // Guard spot: share of the ball's distance from the goal centre, within
+  // Guard spot: on the bisector of the ball--posts angle, this share of
+  // the ball's distance from the bisector's goal-line point, within
   // [min_guard_dist, max_guard_dist] of it.
-  // (0.12 / 6 m let 15 m shots past the goalie in the first matches vs
-  // helios-base; 0.25 / 8 m covers the near post.)
-  double guard_share = 0.25;
-  double min_guard_dist = 2.0;
-  double max_guard_dist = 8.0;
+  // (On the ball--centre line, 0.12 / 6 m and 0.25 / 8 m let 15 m shots
+  // to the post past the goalie in the first matches vs helios-base.)
+  double guard_share = 0.35;
+  double min_guard_dist = 1.5;
+  double max_guard_dist = 9.0;
+  // A shot: the ball's path crosses our goal line within the mouth plus
+  // this margin (metres) within shot_horizon cycles.
+  double shot_post_margin = 1.0;
+  int shot_horizon = 30;
   // After a catch: move to (after_catch_x, +-after_catch_y).
   double after_catch_x = -40.0;
   double after_catch_y = 12.0;
@@ -62,6 +71,9 @@ class Goalie {
 
   // The guard spot for the ball at `ball`.
   Vector2D GuardSpot(const Vector2D& ball, const ServerParam& sp) const;
+  // True when the ball, moving freely, crosses our goal line inside the
+  // mouth (a shot on goal).
+  bool ShotOnGoal(const DecisionContext& ctx) const;
   // True when a catch (direction dir relative to the body) is worth it now.
   std::optional<CatchCmd> CatchNow(const DecisionContext& ctx, bool teammate_kicked_last) const;
 

@@ -116,6 +116,7 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPass(const DecisionConte
   const KickGeometry g{w.self.pos, w.self.body, w.ball.pos, w.ball.vel};
   const double half_l = sp.pitch_length * 0.5 - 1.0;
   const double half_w = sp.pitch_width * 0.5 - 1.0;
+  const int need_margin = w.from_fullstate ? options_.pass_margin : options_.perception_pass_margin;
   std::optional<OnBallAction> best;
   for (const PlayerState& t : w.teammates) {
     if (t.unum <= 0 || t.pos_count > options_.max_receiver_pos_count) continue;
@@ -145,7 +146,7 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPass(const DecisionConte
       const int delay = (one.possible && one.speed >= speed - 1e-6) ? 0 : 1;
       const int opp = OpponentReach(ctx, vel);
       const int margin = (opp == kNever ? 100 : opp - delay) - tr.cycles;
-      if (margin < options_.pass_margin) continue;
+      if (margin < need_margin) continue;
       const double value = FieldValue(tr.ball_pos, sp) + 0.3 * std::min(margin, 5);
       if (!best || value > best->value) {
         OnBallAction a;

@@ -32,6 +32,11 @@ struct RuleBasedPlannerOptions {
   double lead_dist = 4.0;
   double pass_end_speed = 1.3;
   int pass_margin = 1;
+  // The margin on the perception world model (opponents out of view are
+  // missing, seen ones are noisy): under perception we lost the ball on
+  // 55 % of our kicks to another player in the first matches, 48 % on
+  // fullstate.
+  int perception_pass_margin = 2;
   // Teammates seen longer ago than this are not passed to (cycles).
   int max_receiver_pos_count = 5;
   // Opponents' reach is shortened by this share of their pos_count (the

@@ -1,0 +1,51 @@
+#include "service/behavior/team/press_policy.h"
+
+#include <cstddef>
+
+namespace ss2d {
+namespace {
+
+// The opponent's ball point: where their fastest controls the ball (the
+// ball itself when unknown).
+Vector2D TheirBallPoint(const DecisionContext& ctx) {
+  const InterceptTable& it = ctx.intercept();
+  const int f = it.fastest_opponent();
+  if (f >= 0 && static_cast<size_t>(f) < it.opponents().size() &&
+      it.opponents()[static_cast<size_t>(f)].reachable()) {
+    return it.opponents()[static_cast<size_t>(f)].ball_pos;
+  }
+  return ctx.ball().pos;
+}
+
+}  // namespace
+
+PressRole PressPolicy::Role(const DecisionContext& ctx) const {
+  const WorldState& w = ctx.world();
+  if (w.self.goalie || !w.play_mode.IsPlayOn()) return PressRole::kNone;
+  const int mine = ctx.intercept().self_cycles();
+  // Rank among our field players (ties: the lower unum first).
+  int faster = 0;
+  const auto& tm = ctx.intercept().teammates();
+  for (size_t i = 0; i < w.teammates.size() && i < tm.size(); ++i) {
+    const PlayerState& t = w.teammates[i];
+    if (t.goalie || t.unum <= 0) continue;
+    if (tm[i].cycles < mine || (tm[i].cycles == mine && t.unum < w.self.unum)) ++faster;
+  }
+  if (faster == 0) return PressRole::kChase;
+  if (faster > 1) return PressRole::kNone;
+  if (ctx.TheirCycles() >= ctx.OurCycles()) return PressRole::kNone;
+  const Vector2D p = TheirBallPoint(ctx);
+  if (p.x > options_.block_x) return PressRole::kNone;
+  if (w.self.pos.Dist(BlockSpot(ctx)) > options_.max_block_run) return PressRole::kNone;
+  return PressRole::kBlock;
+}
+
+Vector2D PressPolicy::BlockSpot(const DecisionContext& ctx) const {
+  const Vector2D p = TheirBallPoint(ctx);
+  const Vector2D goal(-ctx.sp().pitch_length * 0.5, 0.0);
+  const Vector2D to_goal = goal - p;
+  if (to_goal.Length() <= options_.block_dist) return goal + Vector2D(1.0, 0.0);
+  return p + to_goal.WithLength(options_.block_dist);
+}
+
+}  // namespace ss2d

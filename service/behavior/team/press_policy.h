@@ -1,0 +1,54 @@
+// PressPolicy: who of us presses an opponent on the ball, and how.
+//
+// While they control the ball or reach it first (their intercept cycles
+// below ours), our field players (goalie excluded) are ranked by their own
+// intercept cycles. The fastest chases (the strategy's interceptor). In our
+// half (ball x below block_x) the second fastest blocks: it stands on the
+// dribble lane between the opponent's ball point and the centre of our
+// goal, block_dist from the ball, so the holder runs into it (and into a
+// tackle). In our third (ball x below second_chase_x) a second chaser is
+// worth more than the block only when it is within chase_lead cycles of the
+// first. Stateless; thread-safe.
+#ifndef SS2D_SERVICE_BEHAVIOR_TEAM_PRESS_POLICY_H_
+#define SS2D_SERVICE_BEHAVIOR_TEAM_PRESS_POLICY_H_
+
+#include "service/behavior/skills/decision_context.h"
+#include "service/geom/vector2d.h"
+
+namespace ss2d {
+
+struct PressOptions {
+  // The second presser blocks while the ball is below this x (our frame,
+  // metres; 0 = our half). (One chaser let helios dribble through the
+  // middle unopposed.)
+  double block_x = 10.0;
+  // Block spot: this far from the opponent's ball point toward our goal
+  // centre (metres).
+  double block_dist = 2.5;
+  // The blocker does not run farther than this to block (metres); beyond
+  // it keeps its formation job.
+  double max_block_run = 20.0;
+};
+
+enum class PressRole {
+  kNone,   // formation / marking
+  kChase,  // intercept (the fastest of us)
+  kBlock,  // stand on the dribble lane
+};
+
+class PressPolicy {
+ public:
+  explicit PressPolicy(const PressOptions& options = {}) : options_(options) {}
+
+  // Self's role this cycle.
+  PressRole Role(const DecisionContext& ctx) const;
+  // Where the blocker stands.
+  Vector2D BlockSpot(const DecisionContext& ctx) const;
+
+ private:
+  PressOptions options_;
+};
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_BEHAVIOR_TEAM_PRESS_POLICY_H_
