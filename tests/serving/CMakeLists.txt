@@ -20,6 +20,8 @@ ss2d_test(serving_ops_test
     ops_test.cc
   DEPS ss2d_serving
   LABELS serving)
+target_compile_definitions(serving_ops_test PRIVATE
+    SS2D_OPS_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
 
 # Python checks (stdlib only): the report tool, and the deployment files.
 # Exit code 77 = skipped (a tool they need is absent).

@@ -20,6 +20,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -529,6 +530,34 @@ TEST_F(OpsTest, DecisionTraceHasOneLinePerDecision) {
     EXPECT_THAT(lines[1], HasSubstr(field));
   }
   std::remove(path.c_str());
+}
+
+std::string ReadTestFile(const std::string& name) {
+  std::ifstream in(std::string(SS2D_OPS_TESTDATA_DIR) + "/" + name);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST_F(OpsTest, TlsServesAdminAndPlayersAndRefusesPlaintext) {
+  ServerOptions options = WithToken();
+  options.tls_cert_file = std::string(SS2D_OPS_TESTDATA_DIR) + "/tls_cert.pem";
+  options.tls_key_file = std::string(SS2D_OPS_TESTDATA_DIR) + "/tls_key.pem";
+  Start(options);
+  grpc::SslCredentialsOptions ssl;
+  ssl.pem_root_certs = ReadTestFile("tls_cert.pem");
+  ASSERT_FALSE(ssl.pem_root_certs.empty());
+  grpc::ChannelArguments args;
+  args.SetSslTargetNameOverride("localhost");
+  std::shared_ptr<grpc::Channel> secure =
+      grpc::CreateCustomChannel(server_->address(), grpc::SslCredentials(ssl), args);
+  ASSERT_EQ(Play(secure, MakeHello("m1", "A", 7), 2).size(), 2u);
+  pb::GetStatsResponse stats;
+  std::unique_ptr<pb::BrainAdmin::Stub> admin = pb::BrainAdmin::NewStub(secure);
+  ASSERT_TRUE(admin->GetStats(Context(kToken).get(), {}, &stats).ok());
+  EXPECT_EQ(stats.decisions(), 2u);
+  // The plaintext channel of the fixture cannot talk to a TLS port.
+  EXPECT_FALSE(admin_->GetStats(Context(kToken).get(), {}, &stats).ok());
 }
 
 TEST_F(OpsTest, BadTlsOptionsAreRefused) {
