@@ -152,12 +152,32 @@ TEST_F(GoalieTest, GuardsOnTheBisectorOfThePostsAngle) {
   const double to_goalie = (g - ball).Angle();
   // Equal angles to both posts seen from the ball.
   EXPECT_NEAR(AngleDiff(to_goalie, to_low), -AngleDiff(to_goalie, to_high), 0.5);
-  EXPECT_GT(g.x, -52.5 + 3.0);  // advanced off the line
+  EXPECT_GT(g.x, -52.5 + 2.5);  // advanced off the line
   EXPECT_LT(g.x, -52.5 + 10.0);
   // Not on the ball--centre line when the ball is wide (that leaves the
   // near post open).
   const Vector2D goal(-52.5, 0.0);
   EXPECT_GT(std::fabs((g - goal).Cross(ball - goal)) / (ball - goal).Length(), 0.3);
+}
+
+TEST_F(GoalieTest, StandsSquareToTheBallLineAtTheGuardSpot) {
+  const Vector2D ball(-30.0, 10.0);
+  const Vector2D spot = goalie_.GuardSpot(ball, mp_.server);
+  // Facing the ball at the spot: turns to the perpendicular.
+  const double to_ball = (ball - spot).Angle();
+  WorldState w = PlayOn(1, spot, to_ball, ball);
+  DecisionContext ctx(w, models_);
+  std::optional<KickReport> kick;
+  const BodyCmd cmd = goalie_.Decide(ctx, 10, false, planner_, executor_, stamina_, &kick);
+  const TurnCmd* t = std::get_if<TurnCmd>(&cmd);
+  ASSERT_NE(t, nullptr);
+  EXPECT_NEAR(std::fabs(AngleDiff(to_ball + t->moment, to_ball)), 90.0, 1.0);
+  // Already square: no turn.
+  WorldState sq = PlayOn(1, spot, to_ball + 95.0, ball);
+  DecisionContext ctx_sq(sq, models_);
+  const BodyCmd cmd2 = goalie_.Decide(ctx_sq, 10, false, planner_, executor_, stamina_, &kick);
+  ASSERT_TRUE(std::holds_alternative<TurnCmd>(cmd2));
+  EXPECT_NEAR(std::get<TurnCmd>(cmd2).moment, 0.0, 1e-9);
 }
 
 TEST_F(GoalieTest, RunsAtAShotOnGoalEvenWhenADefenderIsNearer) {

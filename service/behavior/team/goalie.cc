@@ -148,7 +148,19 @@ BodyCmd Goalie::Decide(const DecisionContext& ctx, int elapsed, bool teammate_ki
       stamina.LimitDashPower(self, ctx.type(), sp, 100.0,
                              w.ball.pos.x < 0.0 ? RunUrgency::kCritical : RunUrgency::kNormal);
   if (auto cmd = GoToPoint(ctx.body(), self, spot, go)) return *cmd;
-  return TurnTo(ctx.body(), self, w.ball.pos);
+  return SquareToBall(ctx);
+}
+
+BodyCmd Goalie::SquareToBall(const DecisionContext& ctx) const {
+  const SelfState& self = ctx.self();
+  const double to_ball = (ctx.ball().pos - self.pos).Angle();
+  // The perpendicular nearer the current body.
+  const double a = NormalizeAngle(to_ball + 90.0);
+  const double b = NormalizeAngle(to_ball - 90.0);
+  const double target =
+      std::fabs(AngleDiff(a, self.body)) <= std::fabs(AngleDiff(b, self.body)) ? a : b;
+  if (std::fabs(AngleDiff(target, self.body)) <= options_.square_tolerance) return TurnCmd{0.0};
+  return TurnToAngle(ctx.body(), self, target);
 }
 
 }  // namespace ss2d

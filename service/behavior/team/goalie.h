@@ -15,7 +15,8 @@
 //    intercept it, whoever else might reach it;
 //  - otherwise stand on the bisector of the ball--posts angle, advanced
 //    toward the ball (narrowing the angle), nearer the goal the closer the
-//    ball.
+//    ball; there the body is square to the ball line (a shot to either
+//    side needs no turn: forward or back dash).
 // Stateful (catch and move memory); one per goalie; not thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_TEAM_GOALIE_H_
 #define SS2D_SERVICE_BEHAVIOR_TEAM_GOALIE_H_
@@ -41,9 +42,11 @@ struct GoalieOptions {
   // [min_guard_dist, max_guard_dist] of it.
   // (On the ball--centre line, 0.12 / 6 m and 0.25 / 8 m let 15 m shots
   // to the post past the goalie in the first matches vs helios-base.)
-  double guard_share = 0.35;
+  // (0.35 / 9 m on the bisector: 0-19, the goalie could not get across
+  // after a switch of play or a cut-back from the by-line.)
+  double guard_share = 0.25;
   double min_guard_dist = 1.5;
-  double max_guard_dist = 9.0;
+  double max_guard_dist = 6.0;
   // A shot: the ball's path crosses our goal line within the mouth plus
   // this margin (metres) within shot_horizon cycles.
   double shot_post_margin = 1.0;
@@ -57,6 +60,10 @@ struct GoalieOptions {
   // penalty area extended by this (metres).
   double chase_area_margin = 2.0;
   double arrive_dist = 0.6;
+  // At the guard spot, face perpendicular to the ball line unless the
+  // body is already within this of it (degrees; turning costs a cycle the
+  // shot does not give).
+  double square_tolerance = 20.0;
 };
 
 class Goalie {
@@ -71,6 +78,8 @@ class Goalie {
 
   // The guard spot for the ball at `ball`.
   Vector2D GuardSpot(const Vector2D& ball, const ServerParam& sp) const;
+  // The turn that puts the body square to the ball line (or none).
+  BodyCmd SquareToBall(const DecisionContext& ctx) const;
   // True when the ball, moving freely, crosses our goal line inside the
   // mouth (a shot on goal).
   bool ShotOnGoal(const DecisionContext& ctx) const;

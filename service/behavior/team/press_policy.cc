@@ -35,7 +35,7 @@ PressRole PressPolicy::Role(const DecisionContext& ctx) const {
   if (faster > 1) return PressRole::kNone;
   if (ctx.TheirCycles() >= ctx.OurCycles()) return PressRole::kNone;
   const Vector2D p = TheirBallPoint(ctx);
-  if (p.x > options_.block_x) return PressRole::kNone;
+  if (p.x > options_.block_x || p.x < options_.min_block_x) return PressRole::kNone;
   if (w.self.pos.Dist(BlockSpot(ctx)) > options_.max_block_run) return PressRole::kNone;
   return PressRole::kBlock;
 }

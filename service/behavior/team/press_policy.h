@@ -2,13 +2,12 @@
 //
 // While they control the ball or reach it first (their intercept cycles
 // below ours), our field players (goalie excluded) are ranked by their own
-// intercept cycles. The fastest chases (the strategy's interceptor). In our
-// half (ball x below block_x) the second fastest blocks: it stands on the
-// dribble lane between the opponent's ball point and the centre of our
+// intercept cycles. The fastest chases (the strategy's interceptor). With
+// their ball point x in [min_block_x, block_x] the second fastest blocks:
+// it stands on the dribble lane between that point and the centre of our
 // goal, block_dist from the ball, so the holder runs into it (and into a
-// tackle). In our third (ball x below second_chase_x) a second chaser is
-// worth more than the block only when it is within chase_lead cycles of the
-// first. Stateless; thread-safe.
+// tackle). Nearer our goal the defenders mark instead (the strategy's
+// press_x rule may send a second chaser there). Stateless; thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_TEAM_PRESS_POLICY_H_
 #define SS2D_SERVICE_BEHAVIOR_TEAM_PRESS_POLICY_H_
 
@@ -22,6 +21,10 @@ struct PressOptions {
   // metres; 0 = our half). (One chaser let helios dribble through the
   // middle unopposed.)
   double block_x = 10.0;
+  // ... and above this x: in and near our penalty area the defenders
+  // mark instead (blocking there pulled a second defender to the by-line
+  // and left the cut-back open: 0-19).
+  double min_block_x = -34.0;
   // Block spot: this far from the opponent's ball point toward our goal
   // centre (metres).
   double block_dist = 2.5;
