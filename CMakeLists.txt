@@ -55,6 +55,7 @@ endfunction()
 
 add_subdirectory(proto)
 add_subdirectory(service)
+add_subdirectory(tools)
 add_subdirectory(client-agent)
 
 if(SS2D_BUILD_TESTS)

@@ -9,3 +9,13 @@ target_link_libraries(ss2d_bench_physics PRIVATE benchmark::benchmark ss2d_physi
 add_executable(ss2d_bench_chain chain_bench.cc)
 target_compile_options(ss2d_bench_chain PRIVATE ${SS2D_WARNINGS})
 target_link_libraries(ss2d_bench_chain PRIVATE benchmark::benchmark ss2d_chain)
+
+# world: perception / fullstate world-model update per cycle on recorded
+# transcripts, intercept table for 22 players on their states
+add_executable(ss2d_bench_world world_bench.cc)
+target_include_directories(ss2d_bench_world PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(ss2d_bench_world PRIVATE ${SS2D_WARNINGS})
+target_compile_definitions(ss2d_bench_world PRIVATE
+    SS2D_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+target_link_libraries(ss2d_bench_world PRIVATE benchmark::benchmark
+    ss2d_perception ss2d_physics ss2d_protocol)

@@ -33,7 +33,11 @@ void BallTracker::OnSee(const brain::v1::SeenBall& ball, const Vector2D& self_po
                  e_perp * (DegToRad(ball.dir_change()) * ball.distance());
     state_.vel_count = 0;
   } else if (contradicts || !had_estimate) {
-    if (last_seen_age_ >= 1 && last_seen_age_ <= 3) {
+    const double gap_speed =
+        last_seen_age_ >= 1 ? pos.Dist(last_seen_pos_) / static_cast<double>(last_seen_age_) : 0.0;
+    // Faster than any ball can move: the referee moved it (kick-off after a
+    // goal, free kick), it did not roll there.
+    if (last_seen_age_ >= 1 && last_seen_age_ <= 3 && gap_speed <= sp.ball_speed_max) {
       // Mean velocity over the gap, taken to the current step's decay.
       state_.vel = (pos - last_seen_pos_) / static_cast<double>(last_seen_age_) * sp.ball_decay;
       state_.vel_count = last_seen_age_;

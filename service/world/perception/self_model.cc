@@ -46,6 +46,14 @@ void SelfModel::OnSenseBody(const brain::v1::SenseBody& sb, const PlayerType& ty
   state_.vel = moving_allowed ? Vector2D::Polar(speed_, face() + speed_dir_) : Vector2D();
   if (!teleported && moving_allowed && type.player_decay > 0.0) {
     state_.pos += state_.vel / type.player_decay;
+    // The server never lets a player leave the pitch plus its margin
+    // (rcssserver clamps the position, the velocity stays); without this a
+    // player running into the boundary with no landmark in view drifts off
+    // without bound.
+    const double max_x = sp.pitch_length / 2.0 + sp.pitch_margin;
+    const double max_y = sp.pitch_width / 2.0 + sp.pitch_margin;
+    state_.pos.x = std::clamp(state_.pos.x, -max_x, max_x);
+    state_.pos.y = std::clamp(state_.pos.y, -max_y, max_y);
   }
   if (state_.pos_count < 1000) ++state_.pos_count;
   if (face_count_ < 1000) ++face_count_;
