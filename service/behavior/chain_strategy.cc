@@ -95,8 +95,9 @@ int ChainStrategy::ChaserUnum(const DecisionContext& ctx) const {
   for (size_t i = 0; i < w.teammates.size() && i < tm.size(); ++i) {
     const PlayerState& t = w.teammates[i];
     if (t.goalie || t.unum <= 0) continue;
-    if (tm[i].cycles < best_c || (tm[i].cycles == best_c && t.unum < best)) {
-      best_c = tm[i].cycles;
+    const int c = ctx.TeammateCycles(i, config_.teammate_staleness_factor);
+    if (c < best_c || (c == best_c && t.unum < best)) {
+      best_c = c;
       best = t.unum;
     }
   }
@@ -113,7 +114,9 @@ bool ChainStrategy::ShouldIntercept(const DecisionContext& ctx) const {
   int others = InterceptResult::kNever;
   const auto& all = ctx.intercept().teammates();
   for (size_t i = 0; i < w.teammates.size() && i < all.size(); ++i) {
-    if (!w.teammates[i].goalie) others = std::min(others, all[i].cycles);
+    if (!w.teammates[i].goalie) {
+      others = std::min(others, ctx.TeammateCycles(i, config_.teammate_staleness_factor));
+    }
   }
   if (others > 0 && me.cycles <= others + config_.chase_tolerance &&
       (ctx.TheirCycles() <= others || w.ball.pos.x < 0.0)) {
@@ -124,7 +127,10 @@ bool ChainStrategy::ShouldIntercept(const DecisionContext& ctx) const {
     int faster = 0;
     const auto& tm = ctx.intercept().teammates();
     for (size_t i = 0; i < w.teammates.size() && i < tm.size(); ++i) {
-      if (!w.teammates[i].goalie && tm[i].cycles < me.cycles) ++faster;
+      if (!w.teammates[i].goalie &&
+          ctx.TeammateCycles(i, config_.teammate_staleness_factor) < me.cycles) {
+        ++faster;
+      }
     }
     return faster <= 1;
   }

@@ -59,6 +59,10 @@ struct StrategyConfig {
   // A player within this many cycles of our fastest chases too when the
   // ball is contested (one chaser let helios dribble through).
   int chase_tolerance = 1;
+  // Who chases: teammates' intercept cycles count this much more per
+  // cycle since they were seen (under perception a stale teammate that
+  // looked nearer left the ball to nobody).
+  double teammate_staleness_factor = 0.5;
   // A second player chases (intercepts) the ball they control when it is
   // below this x (inside our penalty area); elsewhere in our half the
   // second of us blocks the dribble lane instead (PressPolicy). (-20 sent

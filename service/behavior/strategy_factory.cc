@@ -5,14 +5,29 @@
 
 namespace ss2d {
 
+StrategyConfig ClassicRulesConfig(StrategyConfig config) {
+  config.press.block_x = -1e9;          // no dribble-lane block
+  config.formation.max_line_gap = 1e9;  // no step-up
+  config.tackle.min_probability = 0.8;
+  config.tackle.min_probability_danger = 0.6;
+  config.rules.perception_pass_margin = config.rules.pass_margin;
+  config.press_x = -20.0;
+  config.goalie.min_catch_probability = 0.9;
+  config.goalie.max_guard_dist = 8.0;
+  return config;
+}
+
 std::unique_ptr<Strategy> MakeStrategy(const std::string& name, const StrategyConfig& config) {
   if (name == "baseline") return MakeBaselineStrategy();
   if (name == "rules") return std::make_unique<ChainStrategy>(config, nullptr);
+  if (name == "rules_classic") {
+    return std::make_unique<ChainStrategy>(ClassicRulesConfig(config), nullptr);
+  }
   if (name == "chain")
     return std::make_unique<ChainStrategy>(config, MakeChainOnBallPlanner(config));
   return nullptr;
 }
 
-std::vector<std::string> StrategyNames() { return {"chain", "rules", "baseline"}; }
+std::vector<std::string> StrategyNames() { return {"chain", "rules", "rules_classic", "baseline"}; }
 
 }  // namespace ss2d

@@ -4,6 +4,11 @@
 //               on the ball; falls back to "rules" when the chain library
 //               is not built in.
 //   "rules"     ChainStrategy with the rule-based on-ball planner.
+//   "rules_classic"  "rules" with the defence parameters of the first
+//               matches (no dribble-lane block, no back-line step-up,
+//               tackles from 0.8 / 0.6, pass margin 1 on perception, a
+//               second chaser from x -20, catches from 0.9, goalie out to
+//               8 m): the A/B reference for docs/TEAM.md.
 //   "baseline"  the first BaselineStrategy.
 // Unknown names give nullptr. Thread-safe (no shared state).
 #ifndef SS2D_SERVICE_BEHAVIOR_STRATEGY_FACTORY_H_
@@ -25,6 +30,9 @@ inline constexpr char kDefaultStrategyName[] = "rules";
 
 std::unique_ptr<Strategy> MakeStrategy(const std::string& name, const StrategyConfig& config = {});
 std::vector<std::string> StrategyNames();
+
+// `config` with the "rules_classic" parameters.
+StrategyConfig ClassicRulesConfig(StrategyConfig config);
 
 // The chain-action on-ball planner, or nullptr when the chain library is
 // not part of this build (defined in chain_on_ball_planner.cc or

@@ -271,6 +271,23 @@ TEST(PressPolicyTest, SecondFastestBlocksTheDribbleLaneFastestChases) {
   EXPECT_EQ(press.Role(ctx_far), PressRole::kNone);
 }
 
+TEST(PressPolicyTest, AStaleTeammateDoesNotTakeTheChaseFromSelf) {
+  const MatchParams mp = DefaultParams();
+  SkillModels models(mp);
+  const Vector2D ball(-15.0, 0.0);
+  WorldState w = PlayOn(7, {-20.0, 0.0}, 0.0, ball);
+  w.opponents.push_back(Player(false, 9, ball + Vector2D(0.4, 0.0)));
+  w.teammates.push_back(Player(true, 6, {-18.0, 1.0}));  // nearer, seen now
+  PressPolicy press;
+  DecisionContext fresh(w, models);
+  EXPECT_NE(press.Role(fresh), PressRole::kChase);
+  WorldState old = w;
+  old.teammates[0].pos_count = 8;  // seen 8 cycles ago
+  DecisionContext stale(old, models);
+  EXPECT_GT(stale.TeammateCycles(0, 0.5), fresh.TeammateCycles(0, 0.5));
+  EXPECT_EQ(press.Role(stale), PressRole::kChase);
+}
+
 TEST(SupportTest, MovesOutOfABlockedLaneAndStaysOnside) {
   const MatchParams mp = DefaultParams();
   SkillModels models(mp);

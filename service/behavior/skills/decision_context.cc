@@ -64,6 +64,16 @@ const PlayerState* DecisionContext::Teammate(int unum) const {
   return nullptr;
 }
 
+int DecisionContext::TeammateCycles(size_t i, double staleness_factor) const {
+  const auto& tm = intercept_.teammates();
+  if (i >= tm.size() || i >= world_.teammates.size() || !tm[i].reachable()) {
+    return InterceptResult::kNever;
+  }
+  const int stale =
+      static_cast<int>(staleness_factor * std::min(world_.teammates[i].pos_count, 10));
+  return tm[i].cycles + stale;
+}
+
 int DecisionContext::OurCycles() const {
   return std::min(intercept_.self_cycles(), intercept_.teammate_cycles());
 }

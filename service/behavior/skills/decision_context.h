@@ -48,6 +48,11 @@ class DecisionContext {
   // Cycles until our team / theirs controls the ball (self included for
   // ours); InterceptResult::kNever when nobody does.
   int OurCycles() const;
+  // Teammate i's (index into world().teammates) intercept cycles plus
+  // `staleness_factor` per cycle since it was seen (capped at 10): an old
+  // position may be far from where the teammate is now, so who chases is
+  // decided against the fresher picture. kNever stays kNever.
+  int TeammateCycles(size_t i, double staleness_factor) const;
   int TheirCycles() const { return intercept_.opponent_cycles(); }
 
  private:

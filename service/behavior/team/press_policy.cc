@@ -29,7 +29,8 @@ PressRole PressPolicy::Role(const DecisionContext& ctx) const {
   for (size_t i = 0; i < w.teammates.size() && i < tm.size(); ++i) {
     const PlayerState& t = w.teammates[i];
     if (t.goalie || t.unum <= 0) continue;
-    if (tm[i].cycles < mine || (tm[i].cycles == mine && t.unum < w.self.unum)) ++faster;
+    const int c = ctx.TeammateCycles(i, options_.teammate_staleness_factor);
+    if (c < mine || (c == mine && t.unum < w.self.unum)) ++faster;
   }
   if (faster == 0) return PressRole::kChase;
   if (faster > 1) return PressRole::kNone;

@@ -31,6 +31,9 @@ struct PressOptions {
   // The blocker does not run farther than this to block (metres); beyond
   // it keeps its formation job.
   double max_block_run = 20.0;
+  // Teammates' cycles count this much more per cycle since they were
+  // seen (DecisionContext::TeammateCycles).
+  double teammate_staleness_factor = 0.5;
 };
 
 enum class PressRole {
