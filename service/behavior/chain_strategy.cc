@@ -300,6 +300,17 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
     return cmds;
   }
 
+  if (world.ball.pos_count >= config_.ball_search_after) {
+    // The ball is lost: sweep with the body, neck straight (see
+    // StrategyConfig::ball_search_after).
+    const double speed = self.vel.Length();
+    const double inertia = params.Type(self.type_id).inertia_moment;
+    cmds.body = TurnCmd{std::clamp(config_.ball_search_turn * (1.0 + inertia * speed),
+                                   sp.min_moment, sp.max_moment)};
+    cmds.turn_neck = std::clamp(-self.neck, sp.min_neck_moment, sp.max_neck_moment);
+    return cmds;
+  }
+
   DecisionContext ctx(world, *models_);
   std::optional<KickReport> kick;
   std::vector<LookTarget> look;

@@ -75,6 +75,16 @@ struct StrategyConfig {
   double chain_budget_ms = 20.0;
   // Moves before kick-off: re-move when farther than this from the spot.
   double move_tolerance = 0.5;
+  // Ball search: when the ball has not been seen for this many cycles the
+  // estimate is no longer worth looking at (in a real match against
+  // helios-base, half of all decisions had the ball unseen for 20+ cycles
+  // while the players kept looking where they believed it was), so the
+  // player turns its body to sweep the field until it sees the ball again.
+  // With normal view a tracked ball is seen every 2nd cycle (pos_count 0/1).
+  int ball_search_after = 6;
+  // Face rotation per cycle while searching (degrees): about a narrow view
+  // cone per cycle, two per normal-view see.
+  double ball_search_turn = 60.0;
 };
 
 }  // namespace ss2d
