@@ -164,6 +164,33 @@ TEST_F(SkillsTest, NoTackleForAFreeBallOrALowProbability) {
   EXPECT_FALSE(DecideTackle(side).has_value());
 }
 
+TEST_F(SkillsTest, TacklesAtALowerProbabilityNearOurGoal) {
+  const TackleOptions o;
+  // Find a ball distance ahead of the body with a probability between the
+  // danger threshold and the general one.
+  double d = 0.0;
+  for (double x = 0.5; x < 2.5; x += 0.02) {
+    const double p = TackleSuccessProbability(mp_.server, {0.0, 0.0}, 0.0, {x, 0.0});
+    if (p > o.min_probability_danger + 0.02 && p < o.min_probability - 0.02) {
+      d = x;
+      break;
+    }
+  }
+  ASSERT_GT(d, 0.0);
+  auto make = [&](double x) {
+    WorldState w = PlayOn(4, {x, 0.0}, 0.0, {x + d, 0.0});
+    w.opponents.push_back(Player(false, 9, {x + d + 0.5, 0.0}, 180.0));
+    return w;
+  };
+  const WorldState in_box = make(-42.0);
+  DecisionContext near_goal(in_box, models_);
+  ASSERT_FALSE(near_goal.kickable());
+  EXPECT_TRUE(DecideTackle(near_goal, o).has_value());
+  const WorldState mid = make(-10.0);
+  DecisionContext midfield(mid, models_);
+  EXPECT_FALSE(DecideTackle(midfield, o).has_value());
+}
+
 TEST_F(SkillsTest, HoldBallKeepsTheBallAwayFromTheOpponent) {
   WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
   w.opponents.push_back(Player(false, 5, {1.6, 0.0}, 180.0));

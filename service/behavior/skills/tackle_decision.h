@@ -26,8 +26,10 @@ struct TackleOptions {
   // matches.)
   double min_probability = 0.7;
   // Near our goal (ball x below danger_x) accept this (HB: 0.5-0.6).
-  double min_probability_danger = 0.5;
-  double danger_x = -36.0;  // our penalty area line
+  // The shots that beat us came from 12-18 m (x -35..-40) with a defender
+  // within 2 m: there a failed tackle costs little more than the shot.
+  double min_probability_danger = 0.35;
+  double danger_x = -30.0;
   // Tackle when the opponent reaches the ball this many cycles before us.
   int opponent_lead = 1;
   // Direction search step (degrees).
