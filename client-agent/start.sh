@@ -3,7 +3,8 @@
 # style of helios-base's start script.
 #
 #   start.sh -h HOST -p PORT -t TEAM [--brain HOST:PORT] [-n N] [--match-id ID]
-#            [--fullstate] [--stats-dir DIR] [-- extra ss2d-agent flags]
+#            [--fullstate] [--stats-dir DIR] [--world-trace DIR]
+#            [-- extra ss2d-agent flags]
 #
 # - Starts the goalie first, then players 2..N (small sleeps between).
 # - The goalie doubles as the probe: when no rcssserver answers it, the one
@@ -25,6 +26,9 @@ usage: $(basename "$0") [options] [-- extra ss2d-agent flags]
       --match-id ID     match id shared by the players (default: TEAM-TIME-PID)
       --fullstate       ask the brain to use fullstate when the server sends it
       --stats-dir DIR   each player writes DIR/TEAM-N.json at exit
+      --world-trace DIR the local brain writes DIR/TEAM_N.jsonl: one world-model
+                        estimate per decision (with --brain: pass the brain's
+                        own --world_trace flag instead)
       --help            this text
 EOF
 }
@@ -37,6 +41,7 @@ BRAIN=""
 MATCH_ID=""
 FULLSTATE=0
 STATS_DIR=""
+WORLD_TRACE=""
 EXTRA=()
 
 while [ $# -gt 0 ]; do
@@ -49,6 +54,7 @@ while [ $# -gt 0 ]; do
     --match-id) MATCH_ID="${2:?--match-id needs an id}"; shift 2 ;;
     --fullstate) FULLSTATE=1; shift ;;
     --stats-dir) STATS_DIR="${2:?--stats-dir needs a directory}"; shift 2 ;;
+    --world-trace) WORLD_TRACE="${2:?--world-trace needs a directory}"; shift 2 ;;
     --help) usage; exit 0 ;;
     --) shift; EXTRA=("$@"); break ;;
     *) echo "start.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
@@ -115,8 +121,12 @@ trap 'on_signal 143' TERM
 
 # A local brain unless one was given.
 if [ -z "$BRAIN" ]; then
-  "$BRAIN_BIN" --listen 127.0.0.1:0 --port_file "$WORK_DIR/brain.port" \
-      >"$WORK_DIR/brain.log" 2>&1 &
+  brain_args=(--listen 127.0.0.1:0 --port_file "$WORK_DIR/brain.port")
+  if [ -n "$WORLD_TRACE" ]; then
+    mkdir -p "$WORLD_TRACE" || exit 2
+    brain_args+=(--world_trace "$(cd "$WORLD_TRACE" && pwd)")
+  fi
+  "$BRAIN_BIN" "${brain_args[@]}" >"$WORK_DIR/brain.log" 2>&1 &
   BRAIN_PID=$!
   for _ in $(seq 1 100); do
     [ -s "$WORK_DIR/brain.port" ] && break
