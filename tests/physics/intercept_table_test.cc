@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include "service/physics/player_model.h"
+
 namespace ss2d {
 namespace {
 
@@ -149,6 +151,49 @@ TEST_F(InterceptTest, TableFindsFastest) {
   // The farthest opponent (index 0 at (30, -10)) is slower than the best.
   EXPECT_GT(t.opponents()[0].cycles, t.opponent_cycles());
   EXPECT_TRUE(t.self().reachable());
+}
+
+// A dribbler re-reaching its own kick (ball ahead on the body line, the
+// player already running): the estimate must not be later than a brute
+// force over "m full dashes, then drift" simulated with PlayerModel (the
+// server's step: accel, speed cap, move, decay; kickable distance at the
+// end of cycle n). Checks the off-by-one suspected in docs/WORLD_MODEL.md.
+TEST_F(InterceptTest, DribblerReReachingOwnKickIsNotLate) {
+  const PlayerType& type = params_.types[0];
+  const PlayerModel model(params_.server, type);
+  const double kickable = type.player_size + params_.server.ball_size + type.kickable_margin;
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> us(0.0, 1.0), ub(0.6, 2.2), uy(-0.5, 0.5), ux(0.3, 1.0);
+  int late = 0, cases = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const BodyKinematics start{Vector2D(), Vector2D(us(rng), 0.0), 0.0};
+    const Vector2D ball0(ux(rng), uy(rng));
+    const Vector2D ball_vel0(ub(rng), 0.1 * uy(rng));
+    int brute = InterceptResult::kNever;
+    for (int n = 0; n <= 30 && brute == InterceptResult::kNever; ++n) {
+      for (int m = 0; m <= n; ++m) {
+        BodyKinematics b = start;
+        Vector2D bp = ball0, bv = ball_vel0;
+        for (int c = 0; c < n; ++c) {
+          b = c < m ? model.StepDash(b, 100.0, 0.0, type.effort_max) : model.Step(b);
+          bp += bv;
+          bv *= params_.server.ball_decay;
+        }
+        if (b.pos.Dist(bp) <= kickable) {
+          brute = n;
+          break;
+        }
+      }
+    }
+    if (brute == InterceptResult::kNever) continue;
+    ++cases;
+    const InterceptResult r = At(start.pos, start.body, ball0, ball_vel0, start.vel);
+    if (r.cycles > brute) ++late;
+    EXPECT_LE(r.cycles, brute) << "case " << i << " vel " << start.vel.x << " ball (" << ball0.x
+                               << ", " << ball0.y << ") v " << ball_vel0.x;
+  }
+  EXPECT_GT(cases, 1000);
+  EXPECT_EQ(late, 0);
 }
 
 }  // namespace

@@ -7,5 +7,6 @@ ss2d_test(world_perception_test
     trackers_test.cc
     say_codec_test.cc
     replay_test.cc
+    ball_filter_test.cc
   DEPS ss2d_perception ss2d_protocol
   LABELS unit)

@@ -1,6 +1,7 @@
 #include "service/world/perception/ball_tracker.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "service/geom/angle.h"
 
@@ -13,9 +14,28 @@ void BallTracker::Predict(const ServerParam& sp, bool moving) {
   } else {
     state_.vel = Vector2D();
   }
+  for (Sample& s : samples_) {
+    if (moving) {
+      s.pos += s.vel;
+      s.vel *= sp.ball_decay;
+    } else {
+      s.vel = Vector2D();
+    }
+  }
   if (state_.pos_count < 1000) ++state_.pos_count;
   if (state_.vel_count < 1000) ++state_.vel_count;
   if (last_seen_age_ < 1000) ++last_seen_age_;
+}
+
+void BallTracker::QuantDistInterval(double reported, double step, double* lo, double* hi) {
+  // The log-quantized value exp(k * step) must round (0.1) to `reported`:
+  // exp(k * step) in [reported - 0.05, reported + 0.05].
+  constexpr double kTiny = 1e-9;
+  const double k_max = std::floor(std::log(reported + 0.05) / step + kTiny);
+  double k_min = reported > 0.05 ? std::ceil(std::log(reported - 0.05) / step - kTiny) : -1e9;
+  if (k_min > k_max) k_min = k_max;  // not a server value; keep the nearest step
+  *lo = reported > 0.05 ? std::exp((k_min - 0.5) * step) : 0.0;
+  *hi = std::exp((k_max + 0.5) * step);
 }
 
 void BallTracker::OnSee(const brain::v1::SeenBall& ball, const Vector2D& self_pos, double face,
@@ -25,8 +45,9 @@ void BallTracker::OnSee(const brain::v1::SeenBall& ball, const Vector2D& self_po
   const bool had_estimate = state_.pos_count < 1000;
   const double gate = options_.reset_gate + 0.1 * ball.distance();
   const bool contradicts = had_estimate && pos.Dist(state_.pos) > gate;
+  const bool has_vel = ball.has_dist_change() && ball.has_dir_change();
 
-  if (ball.has_dist_change() && ball.has_dir_change()) {
+  if (has_vel) {
     const Vector2D e = Vector2D::Polar(1.0, abs_dir);
     const Vector2D e_perp(-e.y, e.x);
     state_.vel = self_vel + e * ball.dist_change() +
@@ -47,9 +68,93 @@ void BallTracker::OnSee(const brain::v1::SeenBall& ball, const Vector2D& self_po
     }
   }
   state_.pos = pos;
+  if (options_.range_filter)
+    Narrow(ball, self_pos, abs_dir, self_vel, had_estimate && !contradicts);
   state_.pos_count = 0;
-  last_seen_pos_ = pos;
+  last_seen_pos_ = state_.pos;
   last_seen_age_ = 0;
+}
+
+void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_pos, double abs_dir,
+                         const Vector2D& self_vel, bool keep) {
+  const bool has_vel = ball.has_dist_change() && ball.has_dir_change() && ball.distance() > 0.05;
+  double lo = 0.0, hi = 0.0;
+  QuantDistInterval(ball.distance(), options_.dist_quant_step, &lo, &hi);
+  lo *= 1.0 - options_.dist_slack;
+  hi *= 1.0 + options_.dist_slack;
+  const double dir_tol = 0.5 + options_.dir_slack;
+  const Vector2D e = Vector2D::Polar(1.0, abs_dir);
+  const Vector2D e_perp(-e.y, e.x);
+  // DistChg = dist * Quantize(v_r / d, 0.02); DirChg = Quantize(v_t / d in
+  // degrees, 0.1); d anywhere in [lo, hi].
+  double vr_lo = 0, vr_hi = 0, vt_lo = 0, vt_hi = 0;
+  if (has_vel) {
+    const double q = ball.dist_change() / ball.distance();
+    vr_lo = std::min((q - 0.01) * lo, (q - 0.01) * hi);
+    vr_hi = std::max((q + 0.01) * lo, (q + 0.01) * hi);
+    const double a_lo = DegToRad(ball.dir_change() - 0.05);
+    const double a_hi = DegToRad(ball.dir_change() + 0.05);
+    vt_lo = std::min(a_lo * lo, a_lo * hi);
+    vt_hi = std::max(a_hi * lo, a_hi * hi);
+  }
+  constexpr double kVelSlack = 0.01;  // the self velocity's 0.01 rounding
+  auto consistent = [&](const Sample& s) {
+    const Vector2D rel = s.pos - self_pos;
+    const double d = rel.Length();
+    if (d < lo || d > hi) return false;
+    if (std::fabs(AngleDiff(rel.Angle(), abs_dir)) > dir_tol) return false;
+    if (!has_vel) return true;
+    const Vector2D v = s.vel - self_vel;
+    const double vr = v.Dot(e), vt = v.Dot(e_perp);
+    return vr >= vr_lo - kVelSlack && vr <= vr_hi + kVelSlack && vt >= vt_lo - kVelSlack &&
+           vt <= vt_hi + kVelSlack;
+  };
+
+  std::vector<Sample> alive;
+  if (keep) {
+    for (const Sample& s : samples_) {
+      if (consistent(s)) alive.push_back(s);
+    }
+  }
+  const size_t n = static_cast<size_t>(std::max(1, options_.samples));
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  if (alive.size() < static_cast<size_t>(std::max(1, options_.min_survivors))) {
+    // Re-seed uniformly over the see's set; the estimate stays raw.
+    samples_.clear();
+    while (samples_.size() < n) {
+      Sample s;
+      const double d = lo + (hi - lo) * u01(rng_);
+      s.pos = self_pos + Vector2D::Polar(d, abs_dir + dir_tol * (2.0 * u01(rng_) - 1.0));
+      if (has_vel) {
+        const double vr = vr_lo + (vr_hi - vr_lo) * u01(rng_);
+        const double vt = vt_lo + (vt_hi - vt_lo) * u01(rng_);
+        s.vel = self_vel + e * vr + e_perp * vt;
+      } else {
+        s.vel = state_.vel + Vector2D(options_.vel_spread * (2.0 * u01(rng_) - 1.0),
+                                      options_.vel_spread * (2.0 * u01(rng_) - 1.0));
+      }
+      samples_.push_back(s);
+    }
+    return;
+  }
+  // Refill from the survivors with a jitter that stays in the set.
+  std::uniform_int_distribution<size_t> pick(0, alive.size() - 1);
+  samples_ = alive;
+  for (int tries = 0; samples_.size() < n && tries < 8 * static_cast<int>(n); ++tries) {
+    Sample s = alive[pick(rng_)];
+    s.pos += Vector2D(options_.pos_jitter * (2.0 * u01(rng_) - 1.0),
+                      options_.pos_jitter * (2.0 * u01(rng_) - 1.0));
+    s.vel += Vector2D(options_.vel_jitter * (2.0 * u01(rng_) - 1.0),
+                      options_.vel_jitter * (2.0 * u01(rng_) - 1.0));
+    if (consistent(s)) samples_.push_back(s);
+  }
+  Vector2D mp, mv;
+  for (const Sample& s : alive) {
+    mp += s.pos;
+    mv += s.vel;
+  }
+  state_.pos = mp / static_cast<double>(alive.size());
+  state_.vel = mv / static_cast<double>(alive.size());
 }
 
 void BallTracker::OnHeard(const Vector2D& pos, const Vector2D& vel, int age,
@@ -63,6 +168,7 @@ void BallTracker::OnHeard(const Vector2D& pos, const Vector2D& vel, int age,
   }
   state_.pos = p;
   state_.vel = v;
+  samples_.clear();  // re-seeded by our next see
   state_.pos_count = count;
   state_.vel_count = count;
 }

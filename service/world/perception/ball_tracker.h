@@ -13,9 +13,25 @@
 // Prediction per step: pos += vel, vel *= ball_decay; pos_count/vel_count
 // grow. Heard ball info is taken only when it is fresher than ours.
 //
+// Range-narrowing (set-membership) filter: a see does not give a point but
+// a set of true states: distances that quantize to the reported one
+// (QuantDistInterval: ln-space step +-half, then the 0.1 rounding),
+// directions within +-0.5 deg of the reported integer and, with DistChg /
+// DirChg, relative velocities within their quantization steps. The tracker
+// keeps `samples` (position, velocity) hypotheses consistent with every see
+// so far, moves them with the ball physics (pos += vel, vel *= ball_decay;
+// our own pose is given per see), drops those outside each new see's set
+// and refills from the survivors with a small jitter. The estimate is the
+// survivors' mean. Fewer than `min_survivors` (the ball was kicked or
+// collided), a referee move (jump logic) or no earlier estimate: the set is
+// re-seeded uniformly from the new see, and the raw sighting is used.
+//
 // Thread-safety: none; one instance per player session.
 #ifndef SS2D_SERVICE_WORLD_PERCEPTION_BALL_TRACKER_H_
 #define SS2D_SERVICE_WORLD_PERCEPTION_BALL_TRACKER_H_
+
+#include <random>
+#include <vector>
 
 #include "service/params/server_param.h"
 #include "service/world/world_state.h"
@@ -32,12 +48,36 @@ class BallTracker {
     // Count given to heard information (a teammate's see of last cycle,
     // coarsely quantized): lower confidence than our own observation.
     int heard_count = 2;
+    // Range-narrowing filter on (enabled by default).
+    bool range_filter = true;
+    // Log-space distance quantization step of the ball (quantize_step).
+    double dist_quant_step = 0.1;
+    // Hypotheses kept, and the fewest consistent ones to trust the set.
+    int samples = 200;
+    int min_survivors = 10;
+    // Slack on the see's set: direction (deg, beyond the 0.5 rounding) and
+    // distance (relative), for our own pose error.
+    double dir_slack = 0.1;
+    double dist_slack = 0.002;
+    // Refill jitter (uniform +-, per axis): position m, velocity m/cycle.
+    double pos_jitter = 0.05;
+    double vel_jitter = 0.02;
+    // Velocity spread (m/cycle, per axis) of a re-seeded set without
+    // DistChg / DirChg, around the tracker's velocity.
+    double vel_spread = 0.3;
   };
+
+  // The interval [lo, hi] of true distances that the server reports as
+  // `reported` (Quantize(exp(Quantize(ln(d + EPS), step)), 0.1)).
+  static void QuantDistInterval(double reported, double step, double* lo, double* hi);
 
   BallTracker() : BallTracker(Options{}) {}
   explicit BallTracker(const Options& options) : options_(options) {}
 
-  void Reset() { state_ = BallState{}; }
+  void Reset() {
+    state_ = BallState{};
+    samples_.clear();
+  }
 
   // One simulation step without observation. `moving` is false before
   // kick-off, when the server stops everything.
@@ -54,12 +94,26 @@ class BallTracker {
   void SetStopped() {
     state_.vel = Vector2D();
     state_.vel_count = std::min(state_.vel_count, 1);
+    for (Sample& s : samples_) s.vel = Vector2D();
   }
 
   const BallState& state() const { return state_; }
 
  private:
+  struct Sample {
+    Vector2D pos;
+    Vector2D vel;
+  };
+
+  // The range-narrowing step after the raw update; `keep` is false when
+  // the earlier set cannot hold the ball any more (referee move, no
+  // estimate).
+  void Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_pos, double abs_dir,
+              const Vector2D& self_vel, bool keep);
+
   Options options_;
+  std::vector<Sample> samples_;
+  std::mt19937 rng_{20261213};
   BallState state_;
   Vector2D last_seen_pos_;
   int last_seen_age_ = 1000;

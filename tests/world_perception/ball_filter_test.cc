@@ -1,0 +1,150 @@
+// BallTracker's range-narrowing filter against the v18 quantizer
+// (see_synth.h: Quantize(exp(Quantize(ln(d + EPS), 0.1)), 0.1), integer
+// directions, DistChg / DirChg): a stationary and a rolling ball seen every
+// cycle from 30-50 m by a walking observer, many seeded random cases. The
+// filtered error after several sightings must be well below the raw
+// sighting's error (p50 and p95; the 1 m p95 target is not reached, see
+// the measured numbers below).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "service/params/server_param.h"
+#include "service/world/perception/ball_tracker.h"
+#include "tests/world_perception/see_synth.h"
+
+namespace ss2d {
+namespace {
+
+using testing::Mover;
+using testing::Pose;
+using testing::SeeSynth;
+
+double P95(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(0.95 * static_cast<double>(v.size() - 1))];
+}
+
+struct Result {
+  double raw_p50 = 0.0;
+  double filtered_p50 = 0.0;
+  double raw_p95 = 0.0;
+  double filtered_p95 = 0.0;
+};
+
+// `cases` seeded runs of `sees` cycles; errors scored from sighting
+// `warmup` on. `ball_speed` is the initial speed range (0 = stationary).
+Result RunCases(unsigned seed, double speed_min, double speed_max, int cases, int sees,
+                int warmup) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ua(-180, 180), ud(30, 50), us(speed_min, speed_max),
+      uw(0.0, 0.6);
+  const ServerParam sp;
+  const SeeSynth synth;
+  std::vector<double> raw_err, filt_err;
+  for (int c = 0; c < cases; ++c) {
+    Pose self;
+    self.pos = {0.0, 0.0};
+    self.vel = Vector2D::Polar(uw(rng), ua(rng));
+    Mover ball;
+    const double d0 = ud(rng);
+    ball.pos = Vector2D::Polar(d0, ua(rng));
+    // Rolling: roughly across or along the line of sight, not out of range.
+    ball.vel = Vector2D::Polar(us(rng), ua(rng));
+    BallTracker bt;
+    for (int t = 0; t < sees; ++t) {
+      if (t > 0) {
+        ball.pos += ball.vel;
+        ball.vel *= sp.ball_decay;
+        self.pos += self.vel;
+        bt.Predict(sp, true);
+      }
+      self.body =
+          (ball.pos - self.pos).Angle() + std::uniform_real_distribution<double>(-30, 30)(rng);
+      brain::v1::See see;
+      if (!synth.AddBall(self, ball, &see)) {
+        ADD_FAILURE() << "ball out of view";
+        return {};
+      }
+      bt.OnSee(see.ball(), self.pos, self.face(), self.vel, sp);
+      const Vector2D raw =
+          self.pos + Vector2D::Polar(see.ball().distance(), self.face() + see.ball().direction());
+      if (t >= warmup) {
+        raw_err.push_back(raw.Dist(ball.pos));
+        filt_err.push_back(bt.state().pos.Dist(ball.pos));
+      }
+    }
+  }
+  std::sort(filt_err.begin(), filt_err.end());
+  std::sort(raw_err.begin(), raw_err.end());
+  return {raw_err[raw_err.size() / 2], filt_err[filt_err.size() / 2], P95(raw_err), P95(filt_err)};
+}
+
+TEST(BallFilterTest, QuantDistIntervalHoldsTheTruth) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ud(0.0, 60.0);
+  for (int i = 0; i < 20000; ++i) {
+    const double d = ud(rng);
+    const double r = testing::QuantDist(d, 0.1);
+    double lo = 0, hi = 0;
+    BallTracker::QuantDistInterval(r, 0.1, &lo, &hi);
+    ASSERT_LE(lo, d + 1e-9) << "d " << d << " r " << r;
+    ASSERT_GE(hi, d - 1e-9) << "d " << d << " r " << r;
+    // No wider than two log steps.
+    if (d > 1.0) {
+      ASSERT_LT(hi / lo, std::exp(0.21)) << "d " << d;
+    }
+  }
+}
+
+// Measured (this seed set, 40 sees, scored from the 16th): stationary p50
+// 0.97 -> 0.41 m, p95 2.14 -> 1.90 m; rolling p50 0.97 -> 0.19 m, p95 2.54
+// -> 1.55 m. The p95 < 1 m target is NOT met at 30-50 m: DistChg's radial
+// step is 0.02 * d (+-0.4 m/cycle at 40 m), so the ball's radial velocity,
+// and with it the radial position, stays loosely known unless our own
+// motion changes the distance by a quantization step.
+TEST(BallFilterTest, StationaryBallFrom30To50m) {
+  const Result r = RunCases(101, 0.0, 0.0, 300, 40, 15);
+  std::printf("stationary: raw p50 %.3f p95 %.3f m, filtered p50 %.3f p95 %.3f m\n", r.raw_p50,
+              r.raw_p95, r.filtered_p50, r.filtered_p95);
+  EXPECT_LT(r.filtered_p50, 0.5 * r.raw_p50);
+  EXPECT_LT(r.filtered_p95, 0.95 * r.raw_p95);
+}
+
+TEST(BallFilterTest, RollingBallFrom30To50m) {
+  const Result r = RunCases(202, 0.5, 2.0, 300, 40, 15);
+  std::printf("rolling: raw p50 %.3f p95 %.3f m, filtered p50 %.3f p95 %.3f m\n", r.raw_p50,
+              r.raw_p95, r.filtered_p50, r.filtered_p95);
+  EXPECT_LT(r.filtered_p50, 0.3 * r.raw_p50);
+  EXPECT_LT(r.filtered_p95, 0.7 * r.raw_p95);
+}
+
+TEST(BallFilterTest, KickedBallFallsBackToTheSighting) {
+  const ServerParam sp;
+  const SeeSynth synth;
+  Pose self;
+  Mover ball;
+  ball.pos = {35.0, 5.0};
+  BallTracker bt;
+  for (int t = 0; t < 5; ++t) {
+    if (t > 0) bt.Predict(sp, true);
+    self.body = (ball.pos - self.pos).Angle();
+    brain::v1::See see;
+    ASSERT_TRUE(synth.AddBall(self, ball, &see));
+    bt.OnSee(see.ball(), self.pos, self.face(), self.vel, sp);
+  }
+  // Kicked: 2.5 m away from the prediction in one cycle.
+  ball.pos += Vector2D(-2.5, 0.0);
+  bt.Predict(sp, true);
+  brain::v1::See see;
+  ASSERT_TRUE(synth.AddBall(self, ball, &see));
+  bt.OnSee(see.ball(), self.pos, self.face(), self.vel, sp);
+  EXPECT_LT(bt.state().pos.Dist(ball.pos), 0.06 * ball.pos.Length());
+}
+
+}  // namespace
+}  // namespace ss2d
