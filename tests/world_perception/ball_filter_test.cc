@@ -101,26 +101,28 @@ TEST(BallFilterTest, QuantDistIntervalHoldsTheTruth) {
   }
 }
 
-// Measured (this seed set, 40 sees, scored from the 16th): stationary p50
-// 0.97 -> 0.41 m, p95 2.14 -> 1.90 m; rolling p50 0.97 -> 0.19 m, p95 2.54
-// -> 1.55 m. The p95 < 1 m target is NOT met at 30-50 m: DistChg's radial
-// step is 0.02 * d (+-0.4 m/cycle at 40 m), so the ball's radial velocity,
-// and with it the radial position, stays loosely known unless our own
-// motion changes the distance by a quantization step.
+// Measured (this seed set, 40 sees, scored from the 16th, 1000 samples):
+// stationary p50 0.97 -> 0.20 m, p95 2.14 -> 1.61 m; rolling p50 0.97 ->
+// 0.11 m, p95 2.54 -> 0.55 m. For a stationary ball p95 < 1 m is NOT met
+// at 30-50 m: DistChg's radial step is 0.02 * d (+-0.4 m/cycle at 40 m),
+// so the radial velocity, and with it the radial position, stays loosely
+// known unless our own motion changes the distance by a quantization step
+// (the tail is the cases with little radial observer motion).
 TEST(BallFilterTest, StationaryBallFrom30To50m) {
   const Result r = RunCases(101, 0.0, 0.0, 300, 40, 15);
   std::printf("stationary: raw p50 %.3f p95 %.3f m, filtered p50 %.3f p95 %.3f m\n", r.raw_p50,
               r.raw_p95, r.filtered_p50, r.filtered_p95);
-  EXPECT_LT(r.filtered_p50, 0.5 * r.raw_p50);
-  EXPECT_LT(r.filtered_p95, 0.95 * r.raw_p95);
+  EXPECT_LT(r.filtered_p50, 0.3 * r.raw_p50);
+  EXPECT_LT(r.filtered_p95, 0.85 * r.raw_p95);
 }
 
 TEST(BallFilterTest, RollingBallFrom30To50m) {
   const Result r = RunCases(202, 0.5, 2.0, 300, 40, 15);
   std::printf("rolling: raw p50 %.3f p95 %.3f m, filtered p50 %.3f p95 %.3f m\n", r.raw_p50,
               r.raw_p95, r.filtered_p50, r.filtered_p95);
-  EXPECT_LT(r.filtered_p50, 0.3 * r.raw_p50);
-  EXPECT_LT(r.filtered_p95, 0.7 * r.raw_p95);
+  EXPECT_LT(r.filtered_p50, 0.2 * r.raw_p50);
+  EXPECT_LT(r.filtered_p95, 0.4 * r.raw_p95);
+  EXPECT_LT(r.filtered_p95, 1.0);
 }
 
 TEST(BallFilterTest, KickedBallFallsBackToTheSighting) {

@@ -53,7 +53,7 @@ class BallTracker {
     // Log-space distance quantization step of the ball (quantize_step).
     double dist_quant_step = 0.1;
     // Hypotheses kept, and the fewest consistent ones to trust the set.
-    int samples = 200;
+    int samples = 1000;
     int min_survivors = 10;
     // Slack on the see's set: direction (deg, beyond the 0.5 rounding) and
     // distance (relative), for our own pose error.
