@@ -38,8 +38,10 @@ struct Result {
 
 // `cases` seeded runs of `sees` cycles; errors scored from sighting
 // `warmup` on. `ball_speed` is the initial speed range (0 = stationary).
-Result RunCases(unsigned seed, double speed_min, double speed_max, int cases, int sees,
-                int warmup) {
+// Our own pose as the tracker gets it has Gaussian errors `pos_sigma` (m,
+// per axis) and `face_sigma` (deg), like the self localizer's.
+Result RunCases(unsigned seed, double speed_min, double speed_max, int cases, int sees, int warmup,
+                double pos_sigma = 1e-12, double face_sigma = 1e-12) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ua(-180, 180), ud(30, 50), us(speed_min, speed_max),
       uw(0.0, 0.6);
@@ -70,9 +72,12 @@ Result RunCases(unsigned seed, double speed_min, double speed_max, int cases, in
         ADD_FAILURE() << "ball out of view";
         return {};
       }
-      bt.OnSee(see.ball(), self.pos, self.face(), self.vel, sp);
+      std::normal_distribution<double> npos(0.0, pos_sigma), nface(0.0, face_sigma);
+      const Vector2D my_pos = self.pos + Vector2D(npos(rng), npos(rng));
+      const double my_face = self.face() + nface(rng);
+      bt.OnSee(see.ball(), my_pos, my_face, self.vel, sp);
       const Vector2D raw =
-          self.pos + Vector2D::Polar(see.ball().distance(), self.face() + see.ball().direction());
+          my_pos + Vector2D::Polar(see.ball().distance(), my_face + see.ball().direction());
       if (t >= warmup) {
         raw_err.push_back(raw.Dist(ball.pos));
         filt_err.push_back(bt.state().pos.Dist(ball.pos));
@@ -102,8 +107,8 @@ TEST(BallFilterTest, QuantDistIntervalHoldsTheTruth) {
 }
 
 // Measured (this seed set, 40 sees, scored from the 16th, 1000 samples):
-// stationary p50 0.97 -> 0.20 m, p95 2.14 -> 1.61 m; rolling p50 0.97 ->
-// 0.11 m, p95 2.54 -> 0.55 m. For a stationary ball p95 < 1 m is NOT met
+// stationary p50 1.01 -> 0.19 m, p95 2.17 -> 1.66 m; rolling p50 1.01 ->
+// 0.12 m, p95 2.50 -> 0.84 m. For a stationary ball p95 < 1 m is NOT met
 // at 30-50 m: DistChg's radial step is 0.02 * d (+-0.4 m/cycle at 40 m),
 // so the radial velocity, and with it the radial position, stays loosely
 // known unless our own motion changes the distance by a quantization step
@@ -122,6 +127,18 @@ TEST(BallFilterTest, RollingBallFrom30To50m) {
               r.raw_p95, r.filtered_p50, r.filtered_p95);
   EXPECT_LT(r.filtered_p50, 0.2 * r.raw_p50);
   EXPECT_LT(r.filtered_p95, 0.4 * r.raw_p95);
+  EXPECT_LT(r.filtered_p95, 1.0);
+}
+
+// With the self localizer's error (p95 ~0.1 m, ~0.3 deg): the see's set
+// is widened by Options::dir_slack / dist_slack. Measured: rolling p50
+// 1.01 -> 0.13 m, p95 2.47 -> 0.72 m.
+TEST(BallFilterTest, RollingBallWithSelfPoseNoise) {
+  const Result r = RunCases(303, 0.5, 2.0, 300, 40, 15, 0.04, 0.15);
+  std::printf("noisy self, rolling: raw p50 %.3f p95 %.3f m, filtered p50 %.3f p95 %.3f m\n",
+              r.raw_p50, r.raw_p95, r.filtered_p50, r.filtered_p95);
+  EXPECT_LT(r.filtered_p50, 0.25 * r.raw_p50);
+  EXPECT_LT(r.filtered_p95, 0.5 * r.raw_p95);
   EXPECT_LT(r.filtered_p95, 1.0);
 }
 

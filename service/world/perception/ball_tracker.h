@@ -57,8 +57,8 @@ class BallTracker {
     int min_survivors = 10;
     // Slack on the see's set: direction (deg, beyond the 0.5 rounding) and
     // distance (relative), for our own pose error.
-    double dir_slack = 0.1;
-    double dist_slack = 0.002;
+    double dir_slack = 0.3;
+    double dist_slack = 0.003;
     // Refill jitter (uniform +-, per axis): position m, velocity m/cycle.
     double pos_jitter = 0.05;
     double vel_jitter = 0.02;
