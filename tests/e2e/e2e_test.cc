@@ -103,7 +103,28 @@ class E2eTest : public ::testing::Test {
       std::printf("e2e files kept in %s\n", dir_.c_str());
     }
   }
+  // Runs ss2d-agent against the fake `server` and the brain at `brain_port`
+  // until the replay ends, expects the agent to exit with `expected_exit`
+  // and returns its log. Callers check HasFatalFailure() afterwards.
+  std::string RunAgentToEnd(FakeRcssserver& server, int brain_port, std::vector<std::string> flags,
+                            int expected_exit = 0) {
+    std::string log;
+    RunAgentToEndInto(server, brain_port, std::move(flags), expected_exit, &log);
+    return log;
+  }
   std::string dir_;
+
+ private:
+  void RunAgentToEndInto(FakeRcssserver& server, int brain_port, std::vector<std::string> flags,
+                         int expected_exit, std::string* log) {
+    auto agent = StartAgent(dir_, server.port(), brain_port, std::move(flags));
+    ASSERT_NE(agent, nullptr);
+    server.Wait();
+    const std::optional<int> code = agent->WaitFor(10000);
+    *log = ReadFile(dir_ + "/agent.err");
+    ASSERT_TRUE(code.has_value()) << "agent did not exit after the replay; log:\n" << *log;
+    EXPECT_EQ(*code, expected_exit) << *log;
+  }
 };
 
 class SynchReplayTest : public E2eTest, public ::testing::WithParamInterface<const char*> {};
@@ -122,13 +143,8 @@ TEST_P(SynchReplayTest, EveryThinkAnsweredByTheBrainWithCommandsAndDone) {
   auto server = FakeRcssserver::Start(*transcript, options);
   ASSERT_TRUE(server.ok()) << server.status();
 
-  auto agent = StartAgent(dir_, (*server)->port(), brain_port, {"--decision_deadline_ms=200"});
-  ASSERT_NE(agent, nullptr);
-  (*server)->Wait();
-  const std::optional<int> code = agent->WaitFor(10000);
-  const std::string log = ReadFile(dir_ + "/agent.err");
-  ASSERT_TRUE(code.has_value()) << "agent did not exit after time_up; log:\n" << log;
-  EXPECT_EQ(*code, 0) << log;
+  const std::string log = RunAgentToEnd(**server, brain_port, {"--decision_deadline_ms=200"});
+  if (HasFatalFailure()) return;
 
   const FakeServerResult& result = (*server)->result();
   ASSERT_TRUE(result.error.empty()) << result.error;
@@ -188,13 +204,8 @@ TEST_F(E2eTest, BrainKilledMidwayFallbackAnswersThenSessionResumes) {
   };
   auto server = FakeRcssserver::Start(*transcript, options);
   ASSERT_TRUE(server.ok()) << server.status();
-  auto agent = StartAgent(dir_, (*server)->port(), brain_port, {"--decision_deadline_ms=200"});
-  ASSERT_NE(agent, nullptr);
-  (*server)->Wait();
-  const std::optional<int> code = agent->WaitFor(10000);
-  const std::string log = ReadFile(dir_ + "/agent.err");
-  ASSERT_TRUE(code.has_value()) << log;
-  EXPECT_EQ(*code, 0) << log;
+  const std::string log = RunAgentToEnd(**server, brain_port, {"--decision_deadline_ms=200"});
+  if (HasFatalFailure()) return;
   ASSERT_TRUE(restarted) << restart_error;
 
   const FakeServerResult& result = (*server)->result();
@@ -228,13 +239,8 @@ TEST_F(E2eTest, RealTimeReplayDecidesOnSeeOrAfterSenseBody) {
   options.synch = false;
   auto server = FakeRcssserver::Start(*transcript, options);
   ASSERT_TRUE(server.ok()) << server.status();
-  auto agent = StartAgent(dir_, (*server)->port(), brain_port, {"--see_wait_ms=30"});
-  ASSERT_NE(agent, nullptr);
-  (*server)->Wait();
-  const std::optional<int> code = agent->WaitFor(10000);
-  const std::string log = ReadFile(dir_ + "/agent.err");
-  ASSERT_TRUE(code.has_value()) << log;
-  EXPECT_EQ(*code, 0) << log;
+  const std::string log = RunAgentToEnd(**server, brain_port, {"--see_wait_ms=30"});
+  if (HasFatalFailure()) return;
 
   const FakeServerResult& result = (*server)->result();
   ASSERT_TRUE(result.error.empty()) << result.error;
@@ -305,13 +311,8 @@ TEST_F(E2eTest, LateBrainAnswersAreReplacedByTheFallbackAndDropped) {
   options.cycle_pause_ms = 60;  // the fake brain catches up between cycles
   auto server = FakeRcssserver::Start(*transcript, options);
   ASSERT_TRUE(server.ok()) << server.status();
-  auto agent = StartAgent(dir_, (*server)->port(), brain.port(), {"--decision_deadline_ms=40"});
-  ASSERT_NE(agent, nullptr);
-  (*server)->Wait();
-  const std::optional<int> code = agent->WaitFor(10000);
-  const std::string log = ReadFile(dir_ + "/agent.err");
-  ASSERT_TRUE(code.has_value()) << log;
-  EXPECT_EQ(*code, 0) << log;
+  const std::string log = RunAgentToEnd(**server, brain.port(), {"--decision_deadline_ms=40"});
+  if (HasFatalFailure()) return;
 
   const FakeServerResult& result = (*server)->result();
   ASSERT_TRUE(result.error.empty()) << result.error;
@@ -363,13 +364,9 @@ TEST_F(E2eTest, AgentExitsWhenTheServerGoesSilent) {
   options.bye_timeout_ms = 0;
   auto server = FakeRcssserver::Start(*transcript, options);
   ASSERT_TRUE(server.ok()) << server.status();
-  auto agent = StartAgent(dir_, (*server)->port(), brain.port(), {"--server_timeout_ms=1000"});
-  ASSERT_NE(agent, nullptr);
-  (*server)->Wait();
-  const std::optional<int> code = agent->WaitFor(10000);
-  const std::string log = ReadFile(dir_ + "/agent.err");
-  ASSERT_TRUE(code.has_value()) << log;
-  EXPECT_EQ(*code, 3) << log;
+  const std::string log =
+      RunAgentToEnd(**server, brain.port(), {"--server_timeout_ms=1000"}, /*expected_exit=*/3);
+  if (HasFatalFailure()) return;
   EXPECT_NE(log.find("went away"), std::string::npos) << log;
   EXPECT_EQ(StatValue(ReadFile(dir_ + "/agent_stats.json"), "decisions"), CountThinks(*transcript));
 }
@@ -389,13 +386,8 @@ TEST_F(E2eTest, ResumedHelloCarriesThePlayerTypeChangesSeenSince) {
   options.cycle_pause_ms = 10;
   auto server = FakeRcssserver::Start(*transcript, options);
   ASSERT_TRUE(server.ok()) << server.status();
-  auto agent = StartAgent(dir_, (*server)->port(), brain.port(), {"--decision_deadline_ms=200"});
-  ASSERT_NE(agent, nullptr);
-  (*server)->Wait();
-  const std::optional<int> code = agent->WaitFor(10000);
-  const std::string log = ReadFile(dir_ + "/agent.err");
-  ASSERT_TRUE(code.has_value()) << log;
-  EXPECT_EQ(*code, 0) << log;
+  const std::string log = RunAgentToEnd(**server, brain.port(), {"--decision_deadline_ms=200"});
+  if (HasFatalFailure()) return;
   ExpectAllAnswered((*server)->result(), /*synch=*/true, log, /*require_body=*/true);
 
   const std::vector<brain::v1::Hello> hellos = brain.hellos();
@@ -417,14 +409,9 @@ TEST_F(E2eTest, ReconnectFlagSendsReconnectAndKeepsTheUnum) {
   ASSERT_TRUE(transcript.ok()) << transcript.status();
   auto server = FakeRcssserver::Start(*transcript, FakeServerOptions());
   ASSERT_TRUE(server.ok()) << server.status();
-  auto agent = StartAgent(dir_, (*server)->port(), brain.port(),
-                          {"--reconnect", "--unum_hint=5", "--decision_deadline_ms=200"});
-  ASSERT_NE(agent, nullptr);
-  (*server)->Wait();
-  const std::optional<int> code = agent->WaitFor(10000);
-  const std::string log = ReadFile(dir_ + "/agent.err");
-  ASSERT_TRUE(code.has_value()) << log;
-  EXPECT_EQ(*code, 0) << log;
+  const std::string log = RunAgentToEnd(
+      **server, brain.port(), {"--reconnect", "--unum_hint=5", "--decision_deadline_ms=200"});
+  if (HasFatalFailure()) return;
   EXPECT_EQ((*server)->result().init, "(reconnect E2E 5)");
   ExpectAllAnswered((*server)->result(), /*synch=*/true, log, /*require_body=*/true);
   EXPECT_EQ(brain.hello().unum(), 5);
