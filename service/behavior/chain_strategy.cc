@@ -172,7 +172,7 @@ BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
       for (int u = 1; u <= 11; ++u)
         homes[static_cast<size_t>(u)] = formation_.Home(u, w, phase, sp);
       const MarkAssignment marks = assigner_.Assign(w, homes, ChaserUnum(ctx), sp);
-      if (marks.opponent[static_cast<size_t>(unum)] >= 0) {
+      if (marks.opponent[static_cast<size_t>(unum)] >= 0 || marks.zone[static_cast<size_t>(unum)]) {
         target = marks.spot[static_cast<size_t>(unum)];
         thr = 0.5;
       }

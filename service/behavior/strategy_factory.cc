@@ -17,17 +17,28 @@ StrategyConfig ClassicRulesConfig(StrategyConfig config) {
   return config;
 }
 
+StrategyConfig GoalSideMarksConfig(StrategyConfig config) {
+  config.marking.ball_side_weight = 0.0;
+  config.marking.cover_zones = false;
+  return config;
+}
+
 std::unique_ptr<Strategy> MakeStrategy(const std::string& name, const StrategyConfig& config) {
   if (name == "baseline") return MakeBaselineStrategy();
   if (name == "rules") return std::make_unique<ChainStrategy>(config, nullptr);
   if (name == "rules_classic") {
     return std::make_unique<ChainStrategy>(ClassicRulesConfig(config), nullptr);
   }
+  if (name == "rules_goal_side_marks") {
+    return std::make_unique<ChainStrategy>(GoalSideMarksConfig(config), nullptr);
+  }
   if (name == "chain")
     return std::make_unique<ChainStrategy>(config, MakeChainOnBallPlanner(config));
   return nullptr;
 }
 
-std::vector<std::string> StrategyNames() { return {"chain", "rules", "rules_classic", "baseline"}; }
+std::vector<std::string> StrategyNames() {
+  return {"chain", "rules", "rules_classic", "rules_goal_side_marks", "baseline"};
+}
 
 }  // namespace ss2d

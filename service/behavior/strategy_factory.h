@@ -9,6 +9,9 @@
 //               tackles from 0.8 / 0.6, pass margin 1 on perception, a
 //               second chaser from x -20, catches from 0.9, goalie out to
 //               8 m): the A/B reference for docs/TEAM.md.
+//   "rules_goal_side_marks"  "rules" with the marking of m1-v6 (marks
+//               straight goal-side, no cut-back / far-post zones): the A/B
+//               reference of the zone marking.
 //   "baseline"  the first BaselineStrategy.
 // Unknown names give nullptr. Thread-safe (no shared state).
 #ifndef SS2D_SERVICE_BEHAVIOR_STRATEGY_FACTORY_H_
@@ -33,6 +36,8 @@ std::vector<std::string> StrategyNames();
 
 // `config` with the "rules_classic" parameters.
 StrategyConfig ClassicRulesConfig(StrategyConfig config);
+// `config` with the "rules_goal_side_marks" marking.
+StrategyConfig GoalSideMarksConfig(StrategyConfig config);
 
 // The chain-action on-ball planner, or nullptr when the chain library is
 // not part of this build (defined in chain_on_ball_planner.cc or

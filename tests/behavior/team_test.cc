@@ -229,6 +229,78 @@ TEST(DefensiveAssignerTest, NearestFreeDefenderMarksTheMostDangerousOpponent) {
   EXPECT_EQ(m.opponent[5], 1);
 }
 
+TEST(DefensiveAssignerTest, MarkSpotIsGoalSideAndOnThePassLane) {
+  const MatchParams mp = DefaultParams();
+  // Ball wide near our by-line, a receiver at the edge of the box.
+  WorldState w = PlayOn(2, {-36.0, -6.0}, 0.0, {-49.0, 20.0});
+  w.opponents.push_back(Player(false, 9, {-40.0, 5.0}));
+  TeamHomes homes{};
+  for (int u = 1; u <= 11; ++u) homes[static_cast<size_t>(u)] = DynamicFormation::Base(u);
+  ProximityAssignerOptions o;
+  o.cover_zones = false;
+  const MarkAssignment m = ProximityAssigner(o).Assign(w, homes, /*chaser_unum=*/0, mp.server);
+  int marker = 0;
+  for (int u = 2; u <= 11; ++u) marker = m.opponent[static_cast<size_t>(u)] == 0 ? u : marker;
+  ASSERT_GT(marker, 0);
+  const Vector2D opp = w.opponents[0].pos;
+  const Vector2D spot = m.spot[static_cast<size_t>(marker)];
+  const Vector2D goal(-52.5, 0.0);
+  EXPECT_NEAR(spot.Dist(opp), o.mark_dist, 1e-6);
+  EXPECT_LT(spot.Dist(goal), opp.Dist(goal));              // goal-side
+  EXPECT_LT(spot.Dist(w.ball.pos), opp.Dist(w.ball.pos));  // toward the passer
+  // Nearer the ball--receiver line than the straight goal-side spot.
+  const Vector2D straight = opp + (goal - opp).WithLength(o.mark_dist);
+  auto lane_dist = [&](const Vector2D& p) {
+    const Vector2D d = (opp - w.ball.pos).WithLength(1.0);
+    return std::fabs((p - w.ball.pos).Cross(d));
+  };
+  EXPECT_LT(lane_dist(spot), lane_dist(straight));
+}
+
+TEST(DefensiveAssignerTest, CoversTheCutBackAndFarPostWhenTheBallIsWideAtOurByLine) {
+  const MatchParams mp = DefaultParams();
+  TeamHomes homes{};
+  for (int u = 1; u <= 11; ++u) homes[static_cast<size_t>(u)] = DynamicFormation::Base(u);
+  homes[2] = Vector2D(-44.0, 2.0);
+  homes[3] = Vector2D(-44.0, 10.0);
+  homes[5] = Vector2D(-42.0, 20.0);
+  ProximityAssigner a;
+  // Ball at the by-line on the right (y > 0), nobody in the zones.
+  WorldState w = PlayOn(2, {-44.0, 2.0}, 0.0, {-49.0, 22.0});
+  w.opponents.push_back(Player(false, 7, {-49.5, 22.5}));  // on the ball
+  const std::vector<Vector2D> zones = a.Zones(w.ball.pos);
+  ASSERT_EQ(zones.size(), 2u);
+  EXPECT_GT(zones[0].x, -45.0);  // out in front of the goal area
+  EXPECT_GE(zones[0].y, 0.0);    // toward the ball's side
+  EXPECT_LT(zones[1].y, 0.0);    // far post: away from the ball
+  const MarkAssignment m = a.Assign(w, homes, /*chaser_unum=*/5, mp.server);
+  int covered = 0;
+  for (int u = 2; u <= 11; ++u) {
+    if (!m.zone[static_cast<size_t>(u)]) continue;
+    ++covered;
+    EXPECT_EQ(m.opponent[static_cast<size_t>(u)], -1);
+    EXPECT_NE(u, 5);  // not the chaser
+    EXPECT_TRUE(m.spot[static_cast<size_t>(u)].Dist(zones[0]) < 1e-9 ||
+                m.spot[static_cast<size_t>(u)].Dist(zones[1]) < 1e-9);
+  }
+  EXPECT_EQ(covered, 2);
+  // An opponent standing in the cut-back zone is marked, not zoned.
+  WorldState w2 = w;
+  w2.opponents.push_back(Player(false, 9, zones[0] + Vector2D(1.0, 0.0)));
+  const MarkAssignment m2 = a.Assign(w2, homes, 5, mp.server);
+  int zoned = 0;
+  bool marked = false;
+  for (int u = 2; u <= 11; ++u) {
+    zoned += m2.zone[static_cast<size_t>(u)] ? 1 : 0;
+    marked = marked || m2.opponent[static_cast<size_t>(u)] == 1;
+  }
+  EXPECT_EQ(zoned, 1);
+  EXPECT_TRUE(marked);
+  // Ball in midfield or central: no zones.
+  EXPECT_TRUE(a.Zones({-20.0, 22.0}).empty());
+  EXPECT_TRUE(a.Zones({-45.0, 3.0}).empty());
+}
+
 TEST(PressPolicyTest, SecondFastestBlocksTheDribbleLaneFastestChases) {
   const MatchParams mp = DefaultParams();
   SkillModels models(mp);

@@ -7,13 +7,18 @@
 // (home-to-opponent distance, gated by max_assign_dist), never the ball
 // chaser or the goalie -- the "Proximity" baseline of the OMAM notes
 // (algorithms.md §4); OMAM plugs in behind the same interface. The mark
-// spot is `mark_dist` from the opponent toward our goal. Immutable;
-// thread-safe.
+// spot is `mark_dist` from the opponent toward the bisector of its
+// directions to our goal and to the ball (goal-side and on the pass lane).
+// When the ball is wide near our by-line, zones are covered first: the
+// cut-back zone in front of the penalty spot and the far post, each by the
+// nearest free field player (the goals against helios-base came from
+// cut-backs into 6-20 m). Immutable; thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_TEAM_DEFENSIVE_ASSIGNER_H_
 #define SS2D_SERVICE_BEHAVIOR_TEAM_DEFENSIVE_ASSIGNER_H_
 
 #include <array>
 #include <optional>
+#include <vector>
 
 #include "service/geom/vector2d.h"
 #include "service/params/server_param.h"
@@ -27,6 +32,8 @@ using TeamHomes = std::array<Vector2D, 12>;
 struct MarkAssignment {
   // Index into WorldState::opponents per unum (1..11), -1 = none.
   std::array<int, 12> opponent{};
+  // Covers a zone (no opponent) per unum.
+  std::array<bool, 12> zone{};
   // Where the marker stands.
   std::array<Vector2D, 12> spot{};
 };
@@ -49,6 +56,30 @@ struct ProximityAssignerOptions {
   double mark_dist = 1.8;
   // Unums that never mark (forwards stay up; 0 entries ignored).
   std::array<int, 3> free_unums = {9, 10, 11};
+  // Mark-spot direction: unit(goal - opp) + ball_side_weight * unit(ball -
+  // opp), so the marker is goal-side and on the lane of a pass to it (0 =
+  // straight toward the goal centre, as in m1-v6: the receivers of the
+  // cut-backs shot with a marker 1-3 m goal-side of them).
+  double ball_side_weight = 1.0;
+  // Zones while the ball is wide near our by-line: ball x below
+  // zone_ball_x and |y| above zone_ball_abs_y (our frame, metres).
+  bool cover_zones = true;
+  double zone_ball_x = -34.0;
+  double zone_ball_abs_y = 9.0;
+  // Cut-back zone: x, and y = ball.y * cutback_y_share (toward the ball),
+  // |y| at most cutback_max_abs_y. (The cut-backs of v6a/v6b went from
+  // the by-line at |y| 24-26 to receivers at (-43.5, +-12.5).)
+  double cutback_x = -43.5;
+  double cutback_y_share = 0.5;
+  double cutback_max_abs_y = 12.5;
+  // Far post zone: x, and |y| on the side away from the ball.
+  double far_post_x = -49.0;
+  double far_post_abs_y = 4.0;
+  // A zone with an opponent within this of it is covered by marking
+  // that opponent instead (metres).
+  double zone_taken_dist = 3.0;
+  // A player is not sent farther than this to a zone (metres).
+  double max_zone_dist = 25.0;
 };
 
 class ProximityAssigner : public DefensiveAssigner {
@@ -56,6 +87,10 @@ class ProximityAssigner : public DefensiveAssigner {
   explicit ProximityAssigner(const ProximityAssignerOptions& options = {}) : options_(options) {}
   MarkAssignment Assign(const WorldState& w, const TeamHomes& homes, int chaser_unum,
                         const ServerParam& sp) const override;
+
+  // The zones to cover for the ball at `ball` (empty unless it is wide
+  // near our by-line), most important first.
+  std::vector<Vector2D> Zones(const Vector2D& ball) const;
 
  private:
   ProximityAssignerOptions options_;
