@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(build-essential cmake pkg-config
           libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
           libeigen3-dev libabsl-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
-          python3 docker-compose)
+          python3 docker-compose prometheus)
 
 if [[ "${SS2D_SKIP_INSTALL:-0}" != 1 ]]; then
   missing=()

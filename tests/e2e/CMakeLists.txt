@@ -20,3 +20,19 @@ ss2d_test(agent_runtime_test
     command_checker.cc
   DEPS ss2d_agent_runtime
   LABELS agent)
+
+# A real Prometheus server (Debian package `prometheus`) scraping a real
+# ss2d-brain fed by the fake rcssserver + ss2d-agent. Registered as one ctest
+# (not discovered) so a missing prometheus binary shows as "skipped".
+add_executable(prometheus_test prometheus_test.cc fake_rcssserver.cc child_process.cc)
+target_include_directories(prometheus_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(prometheus_test PRIVATE ${SS2D_WARNINGS})
+target_compile_definitions(prometheus_test PRIVATE
+    SS2D_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    SS2D_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+target_link_libraries(prometheus_test PRIVATE absl::status absl::statusor Threads::Threads
+                      GTest::gtest GTest::gtest_main)
+add_dependencies(prometheus_test ss2d-agent ss2d-brain)
+add_test(NAME prometheus_scrape COMMAND prometheus_test)
+set_tests_properties(prometheus_scrape PROPERTIES LABELS "prometheus;e2e" TIMEOUT 120
+                     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

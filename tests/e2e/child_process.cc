@@ -85,15 +85,18 @@ std::string MakeTempDir(const std::string& prefix) {
   return std::string(buffer.data());
 }
 
-absl::StatusOr<std::unique_ptr<ChildProcess>> StartBrain(const std::string& dir, int* port) {
+absl::StatusOr<std::unique_ptr<ChildProcess>> StartBrain(
+    const std::string& dir, int* port, const std::vector<std::string>& extra_flags) {
   static int counter = 0;
   const std::string tag = std::to_string(++counter);
   const std::string port_file = dir + "/brain" + tag + ".port";
   unlink(port_file.c_str());
-  auto brain = ChildProcess::Spawn(
-      {std::string(SS2D_BIN_DIR) + "/ss2d-brain", "--listen=127.0.0.1:" + std::to_string(*port),
-       "--port_file=" + port_file},
-      dir + "/brain" + tag + ".out", dir + "/brain" + tag + ".err");
+  std::vector<std::string> argv = {std::string(SS2D_BIN_DIR) + "/ss2d-brain",
+                                   "--listen=127.0.0.1:" + std::to_string(*port),
+                                   "--port_file=" + port_file};
+  argv.insert(argv.end(), extra_flags.begin(), extra_flags.end());
+  auto brain =
+      ChildProcess::Spawn(argv, dir + "/brain" + tag + ".out", dir + "/brain" + tag + ".err");
   if (!brain.ok()) return brain.status();
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   while (std::chrono::steady_clock::now() < until) {

@@ -42,8 +42,10 @@ std::string ReadFile(const std::string& path);
 std::string MakeTempDir(const std::string& prefix);
 
 // Starts build/bin/ss2d-brain on 127.0.0.1:`port` (0 = any) and waits until
-// it wrote its port file. `*port` is set to the bound port.
-absl::StatusOr<std::unique_ptr<ChildProcess>> StartBrain(const std::string& dir, int* port);
+// it wrote its port file. `*port` is set to the bound port. `extra_flags`
+// are appended to its command line.
+absl::StatusOr<std::unique_ptr<ChildProcess>> StartBrain(
+    const std::string& dir, int* port, const std::vector<std::string>& extra_flags = {});
 
 }  // namespace ss2d::e2e
 
