@@ -17,6 +17,9 @@
 #   BRAIN_ARGS="..."                        extra ss2d-brain flags
 #   KILL_BRAIN_AT=1000 RESTART_AFTER=5      kill the brain at that cycle, restart it after N s
 #   SERVER_ARGS="..."                       extra server::... settings
+#   OURS="/path/to/other/start.sh"          play our side with that start script instead
+#                                           (run like OPPONENT; no brain is started) --
+#                                           e.g. helios-base vs itself for a wall-time baseline
 # Every process it starts is stopped by its pid (process group) at the end.
 set -uo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -68,13 +71,18 @@ start_brain() {
   brain=$!
   GROUPS_STARTED+=("$brain")
 }
-start_brain
-sleep 0.5
+if [[ -z "${OURS:-}" ]]; then start_brain; sleep 0.5; fi
 
 our_flags=(-h 127.0.0.1 -p "$PORT" -t "$OUR_NAME" --brain "127.0.0.1:$BRAIN_PORT"
            --match-id "m$PORT" --stats-dir "$OUT/agent-stats")
 [[ "${FULLSTATE:-0}" == 1 ]] && our_flags+=(--fullstate)
 start_ours() {
+  if [[ -n "${OURS:-}" ]]; then
+    (cd "$OUT" && exec setsid "$OURS" -h 127.0.0.1 -p "$PORT" -t "$OUR_NAME" \
+      >"$OUT/ours.out" 2>"$OUT/ours.err") &
+    GROUPS_STARTED+=("$!")
+    return
+  fi
   # shellcheck disable=SC2086
   (cd "$OUT" && exec setsid "$ROOT/client-agent/start.sh" "${our_flags[@]}" -- ${AGENT_ARGS:-} \
     >"$OUT/ours.out" 2>"$OUT/ours.err") &

@@ -37,7 +37,7 @@ void BrainClient::Shutdown(const std::string& reason) {
       goodbye_reason_ = reason;
     }
   }
-  cv_.notify_all();
+  NotifyAll();
   if (thread_.joinable()) thread_.join();
 }
 
@@ -46,7 +46,7 @@ void BrainClient::SetHello(const brain::v1::Hello& hello) {
     std::lock_guard<std::mutex> lock(mu_);
     hello_ = hello;
   }
-  cv_.notify_all();
+  NotifyAll();
 }
 
 void BrainClient::AddChange(const brain::v1::ChangePlayerType& change) {
@@ -99,7 +99,7 @@ std::optional<Decision> BrainClient::Await(const Ticket& ticket, Clock::time_poi
       ++counters_.late_dropped;
     }
     if (stopping_ || !live_ || stream_id_ != ticket.stream) return std::nullopt;
-    if (cv_.wait_until(lock, deadline) == std::cv_status::timeout && inbox_.empty()) {
+    if (decision_cv_.wait_until(lock, deadline) == std::cv_status::timeout && inbox_.empty()) {
       return std::nullopt;
     }
   }
@@ -195,7 +195,7 @@ bool BrainClient::RunStream(const std::shared_ptr<grpc::Channel>& channel) {
   }
   Log(LogLevel::kInfo, absl::StrCat("brain session ", my_stream == 1 ? "opened" : "resumed", " at ",
                                     options_.target, " (stream ", my_stream, ")"));
-  cv_.notify_all();
+  NotifyAll();
 
   bool reader_done = false;
   std::thread reader([&] {
@@ -213,12 +213,12 @@ bool BrainClient::RunStream(const std::shared_ptr<grpc::Channel>& channel) {
         Log(LogLevel::kDebug, absl::StrCat("hello ack: session ", message.hello_ack().session_id(),
                                            " resumed=", message.hello_ack().resumed()));
       }
-      cv_.notify_all();
+      decision_cv_.notify_all();
     }
     std::lock_guard<std::mutex> lock(mu_);
     live_ = false;
     reader_done = true;
-    cv_.notify_all();
+    NotifyAll();
   });
 
   // Writer: this thread.
@@ -233,7 +233,7 @@ bool BrainClient::RunStream(const std::shared_ptr<grpc::Channel>& channel) {
     lock.lock();
     if (!ok) {
       live_ = false;
-      cv_.notify_all();
+      NotifyAll();
       break;
     }
   }
@@ -241,7 +241,7 @@ bool BrainClient::RunStream(const std::shared_ptr<grpc::Channel>& channel) {
   live_ = false;
   const std::string reason = goodbye_reason_;
   lock.unlock();
-  cv_.notify_all();
+  NotifyAll();
   if (say_goodbye) {
     AgentMessage goodbye;
     goodbye.mutable_goodbye()->set_reason(reason);

@@ -74,11 +74,19 @@ class BrainClient {
   bool RunStream(const std::shared_ptr<grpc::Channel>& channel);
   // Sleeps up to `ms`, returns early (true) when shutting down.
   bool SleepOrStop(int ms);
+  void NotifyAll() {
+    cv_.notify_all();
+    decision_cv_.notify_all();
+  }
 
   const BrainClientOptions options_;
 
   mutable std::mutex mu_;
+  // cv_: state changes and the outbox (the writer, Run's waits);
+  // decision_cv_: a decision arrived (Await). Apart so that an answer wakes
+  // only the thread waiting for it. State changes notify both (NotifyAll).
   std::condition_variable cv_;
+  std::condition_variable decision_cv_;
   bool stopping_ = false;
   std::string goodbye_reason_;
   std::optional<brain::v1::Hello> hello_;

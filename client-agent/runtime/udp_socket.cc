@@ -76,15 +76,24 @@ absl::Status UdpSocket::Send(std::string_view text) {
 }
 
 absl::StatusOr<std::optional<Datagram>> UdpSocket::Receive(int timeout_ms) {
+  // The socket is non-blocking: read first and poll only when nothing is
+  // queued. rcssserver sends a cycle's sense_body, see, hear and think in a
+  // burst, so each of them after the first costs one syscall, not two.
+  absl::StatusOr<std::optional<Datagram>> queued = ReceiveQueued();
+  if (!queued.ok() || queued->has_value() || timeout_ms <= 0) return queued;
   pollfd pfd{};
   pfd.fd = fd_;
   pfd.events = POLLIN;
-  const int ready = poll(&pfd, 1, timeout_ms < 0 ? 0 : timeout_ms);
+  const int ready = poll(&pfd, 1, timeout_ms);
   if (ready < 0) {
     if (errno == EINTR) return std::optional<Datagram>();
     return ErrnoStatus("poll");
   }
   if (ready == 0) return std::optional<Datagram>();
+  return ReceiveQueued();
+}
+
+absl::StatusOr<std::optional<Datagram>> UdpSocket::ReceiveQueued() {
   char buffer[kMaxDatagram + 1];
   Datagram datagram;
   socklen_t from_len = sizeof(datagram.from);

@@ -3,9 +3,10 @@
 // Contract: Open() binds an ephemeral local port (127.0.0.1 when the server
 // is on loopback, any address otherwise) and sets the server's init address
 // as the peer. Send() writes one NUL-terminated datagram to the current
-// peer. Receive() waits with poll() up to the given timeout and never blocks
-// longer. After the init reply, UseSenderAsPeer() switches the peer to the
-// address the reply came from (rcssserver's dedicated port for this player).
+// peer. Receive() returns a queued datagram at once (one recvfrom), else
+// waits with poll() up to the given timeout and never blocks longer. After
+// the init reply, UseSenderAsPeer() switches the peer to the address the
+// reply came from (rcssserver's dedicated port for this player).
 // Not thread-safe: owned by the UDP loop.
 #ifndef SS2D_CLIENT_AGENT_RUNTIME_UDP_SOCKET_H_
 #define SS2D_CLIENT_AGENT_RUNTIME_UDP_SOCKET_H_
@@ -44,6 +45,8 @@ class UdpSocket {
 
  private:
   UdpSocket(int fd, const sockaddr_in& peer) : fd_(fd), peer_(peer) {}
+  // One recvfrom; nullopt when nothing is queued.
+  absl::StatusOr<std::optional<Datagram>> ReceiveQueued();
   int fd_;
   sockaddr_in peer_;
 };
