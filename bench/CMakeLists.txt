@@ -19,3 +19,14 @@ target_compile_definitions(ss2d_bench_world PRIVATE
     SS2D_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 target_link_libraries(ss2d_bench_world PRIVATE benchmark::benchmark
     ss2d_perception ss2d_physics ss2d_protocol)
+
+# load: N simulated players replaying the shipped recording over gRPC at
+# 10 Hz against one ss2d-brain process; prints percentiles (not Google
+# Benchmark). docs/PERFORMANCE.md has the runs.
+add_executable(ss2d_load_bench ss2d_load_bench.cc)
+target_include_directories(ss2d_load_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(ss2d_load_bench PRIVATE ${SS2D_WARNINGS})
+target_compile_definitions(ss2d_load_bench PRIVATE SS2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(ss2d_load_bench PRIVATE ss2d_serving absl::flags absl::flags_parse
+    absl::str_format gRPC::grpc++ Threads::Threads)
+add_dependencies(ss2d_load_bench ss2d-brain)

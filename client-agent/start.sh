@@ -3,12 +3,16 @@
 # style of helios-base's start script.
 #
 #   start.sh -h HOST -p PORT -t TEAM [--brain HOST:PORT] [-n N] [--match-id ID]
-#            [--fullstate] [--stats-dir DIR] [--world-trace DIR]
+#            [--fullstate] [--stats-dir DIR] [--world-trace DIR] [--no-replay]
 #            [-- extra ss2d-agent flags]
 #
 # - Starts the goalie first, then players 2..N (small sleeps between).
 # - The goalie doubles as the probe: when no rcssserver answers it, the one
-#   line it prints says so and this script exits non-zero at once.
+#   line it prints says so and this script exits non-zero. Before it exits
+#   (unless --no-replay), it shows the brain at work anyway: one line says
+#   that it replays the recorded match shipped in data/recordings, then
+#   ss2d-replay re-runs those sessions through the brain's world model and
+#   strategy and prints its report (identical decisions, latency per stage).
 # - Without --brain it starts its own ss2d-brain on a free 127.0.0.1 port
 #   and stops it (by pid) when the players have ended.
 # - Waits for all players; on SIGINT/SIGTERM it stops every child by pid.
@@ -29,6 +33,8 @@ usage: $(basename "$0") [options] [-- extra ss2d-agent flags]
       --world-trace DIR the local brain writes DIR/TEAM_N.jsonl: one world-model
                         estimate per decision (with --brain: pass the brain's
                         own --world_trace flag instead)
+      --no-replay       when no server answers, do not replay the shipped
+                        recording (data/recordings) through ss2d-replay
       --help            this text
 EOF
 }
@@ -42,6 +48,7 @@ MATCH_ID=""
 FULLSTATE=0
 STATS_DIR=""
 WORLD_TRACE=""
+REPLAY=1
 EXTRA=()
 
 while [ $# -gt 0 ]; do
@@ -55,6 +62,7 @@ while [ $# -gt 0 ]; do
     --fullstate) FULLSTATE=1; shift ;;
     --stats-dir) STATS_DIR="${2:?--stats-dir needs a directory}"; shift 2 ;;
     --world-trace) WORLD_TRACE="${2:?--world-trace needs a directory}"; shift 2 ;;
+    --no-replay) REPLAY=0; shift ;;
     --help) usage; exit 0 ;;
     --) shift; EXTRA=("$@"); break ;;
     *) echo "start.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
@@ -89,6 +97,7 @@ fi
 WORK_DIR="$(mktemp -d "${TMPDIR:-/tmp}/ss2d-start.XXXXXX")" || exit 2
 PLAYER_PIDS=()
 BRAIN_PID=""
+REPLAY_PID=""
 
 stop_children() {
   local pid
@@ -99,6 +108,11 @@ stop_children() {
     wait "$pid" 2>/dev/null
   done
   PLAYER_PIDS=()
+  if [ -n "$REPLAY_PID" ]; then
+    kill -TERM "$REPLAY_PID" 2>/dev/null
+    wait "$REPLAY_PID" 2>/dev/null
+    REPLAY_PID=""
+  fi
   if [ -n "$BRAIN_PID" ]; then
     kill -TERM "$BRAIN_PID" 2>/dev/null
     wait "$BRAIN_PID" 2>/dev/null
@@ -142,6 +156,21 @@ if [ -z "$BRAIN" ]; then
   echo "start.sh: started ss2d-brain (pid $BRAIN_PID) on $BRAIN"
 fi
 
+# No server: replay the shipped recording through ss2d-replay (stdout only;
+# the agent's one line on stderr already said why there is no match).
+replay_recording() {
+  local recordings="$SCRIPT_DIR/../data/recordings"
+  local replay="$BIN_DIR/ss2d-replay"
+  [ -d "$recordings" ] && [ -x "$replay" ] || return 0
+  echo "start.sh: no rcssserver answered at $HOST:$PORT, so replaying the recorded match in" \
+       "data/recordings through ss2d-replay (the brain's world model and strategy, offline):"
+  # In the background and waited for, so a signal's trap stops it by pid.
+  "$replay" "$recordings" &
+  REPLAY_PID=$!
+  wait "$REPLAY_PID"
+  REPLAY_PID=""
+}
+
 start_player() {  # start_player INDEX [--goalie]
   local index="$1"
   shift
@@ -164,6 +193,10 @@ while [ ! -e "$WORK_DIR/ready.1" ]; do
     # The agent printed why (e.g. "no rcssserver answered at HOST:PORT").
     cleanup
     [ "$code" -ne 0 ] || code=1
+    # Exit code 1 = no server answered: show the recorded match instead.
+    if [ "$code" -eq 1 ] && [ "$REPLAY" = 1 ]; then
+      replay_recording
+    fi
     exit "$code"
   fi
   sleep 0.05

@@ -2,12 +2,13 @@
 // health, reflection) on --listen until SIGINT or SIGTERM, then shuts down
 // gracefully (--shutdown_grace). Operations flags: --admin_token (or
 // SS2D_ADMIN_TOKEN), --tls_cert/--tls_key, --metrics_listen,
-// --decision_trace; see docs/OPERATIONS.md.
+// --decision_trace, --record_dir; see docs/OPERATIONS.md.
 #include <pthread.h>
 
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -33,6 +34,10 @@ ABSL_FLAG(absl::Duration, max_decision_time, absl::Milliseconds(100),
 ABSL_FLAG(std::string, world_trace, "",
           "if set, an existing directory: each session writes <team>_<unum>.jsonl there, one "
           "world-model estimate per decision in server global coordinates");
+ABSL_FLAG(std::string, record_dir, "",
+          "if set, an existing directory: each session records its Hello, every request (with "
+          "its arrival time) and every decision to one .ss2drec file there; replay them with "
+          "ss2d-replay");
 ABSL_FLAG(std::string, admin_token, "",
           "token the BrainAdmin service requires (metadata 'authorization: Bearer <token>'); "
           "empty: the SS2D_ADMIN_TOKEN environment variable; neither: admin disabled");
@@ -83,8 +88,14 @@ int main(int argc, char** argv) {
                  "ss2d-brain: note: the admin token travels in plaintext (no --tls_cert)\n");
   }
 
+  const std::string record_dir = absl::GetFlag(FLAGS_record_dir);
+  if (!record_dir.empty() && !std::filesystem::is_directory(record_dir)) {
+    std::fprintf(stderr, "ss2d-brain: --record_dir %s is not a directory\n", record_dir.c_str());
+    return 1;
+  }
   ss2d::serving::SessionFactories factories = ss2d::serving::DefaultSessionFactories();
   factories.world_trace_dir = absl::GetFlag(FLAGS_world_trace);
+  factories.record_dir = record_dir;
   absl::StatusOr<std::unique_ptr<ss2d::serving::BrainServer>> server =
       ss2d::serving::BrainServer::Start(options, factories);
   if (!server.ok()) {

@@ -20,3 +20,6 @@ ss2d_executable(ss2d-intercept-eval
 
 # ss2d-report: latency report over decision traces and proxy stats (Python).
 add_subdirectory(report)
+
+# ss2d-replay: re-runs session recordings offline (tools/replay).
+add_subdirectory(replay)

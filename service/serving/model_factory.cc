@@ -22,7 +22,7 @@ absl::StatusOr<std::unique_ptr<Strategy>> MakeStrategyFor(const brain::v1::Hello
 }
 
 SessionFactories DefaultSessionFactories() {
-  return {&MakeWorldModelFor, &MakeStrategyFor, /*world_trace_dir=*/""};
+  return {&MakeWorldModelFor, &MakeStrategyFor, /*world_trace_dir=*/"", /*record_dir=*/""};
 }
 
 }  // namespace ss2d::serving

@@ -62,6 +62,16 @@ absl::StatusOr<std::unique_ptr<Session>> Session::Create(SessionKey key, std::st
       std::fprintf(stderr, "ss2d-brain: world trace: %s\n", st.ToString().c_str());
     }
   }
+  if (!factories.record_dir.empty()) {
+    // Like the trace: a recording that cannot be opened does not stop play.
+    absl::StatusOr<std::unique_ptr<SessionRecorder>> recorder = SessionRecorder::Open(
+        factories.record_dir, session->id_, hello, SessionRecorder::Options{});
+    if (recorder.ok()) {
+      session->recorder_ = *std::move(recorder);
+    } else {
+      std::fprintf(stderr, "ss2d-brain: recording: %s\n", recorder.status().ToString().c_str());
+    }
+  }
   return session;
 }
 
@@ -69,6 +79,7 @@ absl::Status Session::Resume(const pb::Hello& hello) {
   absl::MutexLock lock(&mu_);
   Touch();
   if (google::protobuf::util::MessageDifferencer::Equals(hello_, hello)) return absl::OkStatus();
+  if (recorder_ != nullptr) recorder_->RecordHello(hello, SteadyClock::now());
 
   std::unique_ptr<WorldModel> world_model;
   if (hello.use_fullstate() != hello_.use_fullstate()) {
@@ -132,6 +143,10 @@ absl::StatusOr<pb::Decision> Session::Decide(uint64_t owner, const pb::DecisionR
   if (info != nullptr) {
     info->stats = stats;
     info->strategy = strategy_->name();
+  }
+  if (recorder_ != nullptr) {
+    recorder_->RecordDecision(request, received, decision, strategy_->name());
+    if (!recorder_->ok()) recorder_.reset();  // it said why, once
   }
   decisions_.fetch_add(1);
   return decision;

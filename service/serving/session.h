@@ -28,6 +28,7 @@
 #include "absl/time/time.h"
 #include "service/behavior/strategy.h"
 #include "service/serving/metrics.h"
+#include "service/serving/session_recorder.h"
 #include "service/world/perception/world_trace.h"
 #include "service/world/world_model.h"
 #include "ss2d/brain/v1/session.pb.h"
@@ -47,6 +48,9 @@ struct SessionFactories {
   // per decision, see service/world/perception/world_trace.h) into this
   // directory as <team>_<unum>.jsonl.
   std::string world_trace_dir;
+  // When not empty, an existing directory: every session records its Hello,
+  // requests and decisions there (session_recorder.h), one file per session.
+  std::string record_dir;
 };
 
 // Sessions are keyed by (match_id, team_name, unum).
@@ -164,6 +168,8 @@ class Session {
   std::unique_ptr<Strategy> strategy_ ABSL_GUARDED_BY(mu_);
   // Open only with SessionFactories::world_trace_dir.
   WorldTraceWriter trace_ ABSL_GUARDED_BY(mu_);
+  // Open only with SessionFactories::record_dir (and until a write fails).
+  std::unique_ptr<SessionRecorder> recorder_ ABSL_GUARDED_BY(mu_);
 };
 
 }  // namespace ss2d::serving

@@ -452,7 +452,7 @@ TEST_F(E2eTest, StartScriptWithoutServerSaysSoAndExitsNonZero) {
   setenv("SS2D_BIN_DIR", kBin.c_str(), 1);  // the binaries of this build
   auto start =
       ChildProcess::Spawn({"/bin/bash", script, "-h", "127.0.0.1", "-p", std::to_string(port), "-t",
-                           "E2E", "-n", "3", "--brain", "127.0.0.1:1"},
+                           "E2E", "-n", "3", "--brain", "127.0.0.1:1", "--no-replay"},
                           dir_ + "/start.out", dir_ + "/start.err");
   ASSERT_TRUE(start.ok()) << start.status();
   const std::optional<int> code = (*start)->WaitFor(20000);

@@ -1,0 +1,378 @@
+// Session recordings and their replay: the recorder's file reads back
+// entry for entry; a write error disables only the recording; truncated and
+// corrupt files give a clear error; and a session recorded through the real
+// world model and strategy (a real rcssserver transcript vs helios-base)
+// replays to the very same commands, decision for decision.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "client-agent/protocol/server_message_parser.h"
+#include "google/protobuf/util/message_differencer.h"
+#include "service/behavior/strategy_factory.h"
+#include "service/serving/model_factory.h"
+#include "service/serving/recording_reader.h"
+#include "service/serving/session_recorder.h"
+#include "service/serving/session_registry.h"
+#include "tools/replay/replayer.h"
+
+namespace ss2d::serving {
+namespace {
+
+namespace pb = ::ss2d::brain::v1;
+using google::protobuf::util::MessageDifferencer;
+using SteadyClock = std::chrono::steady_clock;
+
+std::string TempDir(const std::string& name) {
+  const std::string dir =
+      ::testing::TempDir() + "/replay_test_" + name + "_" + std::to_string(::getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+void WriteBytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+pb::Hello SmallHello(int unum) {
+  pb::Hello hello;
+  hello.set_match_id("m/1");  // '/' must not reach the file name
+  hello.set_team_name("REC");
+  hello.set_unum(unum);
+  hello.set_protocol_version(18);
+  hello.set_side(pb::SIDE_LEFT);
+  return hello;
+}
+
+pb::DecisionRequest Request(int cycle) {
+  pb::DecisionRequest request;
+  request.set_sequence(static_cast<uint64_t>(cycle) + 1);
+  request.set_cycle(cycle);
+  request.set_deadline_ms(40);
+  request.add_messages()->set_receive_time_ms(cycle * 100.0);
+  return request;
+}
+
+pb::Decision DecisionFor(int cycle) {
+  pb::Decision decision;
+  decision.set_sequence(static_cast<uint64_t>(cycle) + 1);
+  decision.set_cycle(cycle);
+  decision.mutable_commands()->mutable_body()->mutable_dash()->set_power(cycle);
+  decision.mutable_timings()->set_total_us(100 + cycle);
+  return decision;
+}
+
+// A recording with `decisions` decisions and a resume Hello after the first.
+std::string WriteSmallRecording(const std::string& dir, int decisions) {
+  auto recorder = SessionRecorder::Open(dir, "s1-REC-7", SmallHello(7), {});
+  EXPECT_TRUE(recorder.ok()) << recorder.status();
+  const SteadyClock::time_point t0 = SteadyClock::now();
+  for (int c = 0; c < decisions; ++c) {
+    (*recorder)->RecordDecision(Request(c), t0 + std::chrono::milliseconds(100 * c), DecisionFor(c),
+                                "rules");
+    if (c == 0) {
+      pb::Hello resumed = SmallHello(7);
+      resumed.set_strategy("chain");
+      (*recorder)->RecordHello(resumed, t0 + std::chrono::milliseconds(50));
+    }
+  }
+  EXPECT_TRUE((*recorder)->Close().ok());
+  return (*recorder)->path();
+}
+
+TEST(SessionRecorderTest, RoundTripKeepsEveryEntryInOrder) {
+  const std::string dir = TempDir("roundtrip");
+  const std::string path = WriteSmallRecording(dir, 5);
+  EXPECT_EQ(std::filesystem::path(path).filename().string(), "m_1_REC_7.ss2drec");
+
+  absl::StatusOr<Recording> recording = ReadRecording(path);
+  ASSERT_TRUE(recording.ok()) << recording.status();
+  EXPECT_EQ(recording->header.format_version(), kRecordingFormatVersion);
+  EXPECT_EQ(recording->header.session_id(), "s1-REC-7");
+  EXPECT_EQ(recording->header.match_id(), "m/1");
+  EXPECT_EQ(recording->header.unum(), 7);
+  EXPECT_GT(recording->header.started_unix_us(), 0);
+  ASSERT_EQ(recording->entries.size(), 7u);  // hello, d0, resume hello, d1..d4
+  EXPECT_TRUE(MessageDifferencer::Equals(recording->entries[0].hello(), SmallHello(7)));
+  EXPECT_EQ(recording->entries[2].hello().strategy(), "chain");
+  EXPECT_EQ(recording->decision_count(), 5u);
+  int cycle = 0;
+  for (const pb::RecordEntry& entry : recording->entries) {
+    if (!entry.has_decision()) continue;
+    EXPECT_TRUE(MessageDifferencer::Equals(entry.decision().request(), Request(cycle)));
+    EXPECT_TRUE(MessageDifferencer::Equals(entry.decision().decision(), DecisionFor(cycle)));
+    EXPECT_EQ(entry.decision().strategy(), "rules");
+    EXPECT_NEAR(static_cast<double>(entry.arrival_us()), 100'000.0 * cycle, 5'000.0);
+    ++cycle;
+  }
+}
+
+TEST(SessionRecorderTest, NeverOverwritesAnEarlierRecording) {
+  const std::string dir = TempDir("twice");
+  const std::string first = WriteSmallRecording(dir, 1);
+  const std::string second = WriteSmallRecording(dir, 2);
+  EXPECT_NE(first, second);
+  EXPECT_EQ(std::filesystem::path(second).filename().string(), "m_1_REC_7-2.ss2drec");
+  EXPECT_EQ(ReadRecording(first)->decision_count(), 1u);
+  EXPECT_EQ(ReadRecording(second)->decision_count(), 2u);
+}
+
+TEST(SessionRecorderTest, BufferStaysBoundedAndTheFileFollows) {
+  const std::string dir = TempDir("bounded");
+  SessionRecorder::Options options;
+  options.buffer_bytes = 4096;
+  auto recorder = SessionRecorder::OpenFile(dir + "/r.ss2drec", "s", SmallHello(2), options);
+  ASSERT_TRUE(recorder.ok());
+  for (int c = 0; c < 2000; ++c) {
+    (*recorder)->RecordDecision(Request(c), SteadyClock::now(), DecisionFor(c), "rules");
+  }
+  // Everything but at most one buffer is in the file before Close.
+  const auto size_before_close = std::filesystem::file_size(dir + "/r.ss2drec");
+  EXPECT_GT((*recorder)->bytes_written(), 0u);
+  EXPECT_EQ(size_before_close, (*recorder)->bytes_written());
+  ASSERT_TRUE((*recorder)->Close().ok());
+  const auto size = std::filesystem::file_size(dir + "/r.ss2drec");
+  EXPECT_LE(size - size_before_close, options.buffer_bytes + 200);
+  EXPECT_EQ(ReadRecording(dir + "/r.ss2drec")->decision_count(), 2000u);
+}
+
+TEST(SessionRecorderTest, WriteErrorDisablesTheRecorderOnly) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  auto recorder = SessionRecorder::OpenFile("/dev/full", "s", SmallHello(3), {});
+  ASSERT_TRUE(recorder.ok()) << recorder.status();
+  EXPECT_TRUE((*recorder)->ok());
+  (*recorder)->RecordDecision(Request(0), SteadyClock::now(), DecisionFor(0), "rules");
+  (*recorder)->Flush();
+  EXPECT_FALSE((*recorder)->ok());
+  // Later calls are harmless no-ops.
+  (*recorder)->RecordDecision(Request(1), SteadyClock::now(), DecisionFor(1), "rules");
+  const absl::Status closed = (*recorder)->Close();
+  EXPECT_FALSE(closed.ok());
+  EXPECT_NE(closed.message().find("/dev/full"), std::string::npos) << closed;
+}
+
+TEST(RecordingReaderTest, TruncatedFileIsAClearError) {
+  const std::string dir = TempDir("truncated");
+  const std::string path = WriteSmallRecording(dir, 4);
+  const std::string bytes = ReadBytes(path);
+  WriteBytes(dir + "/cut.ss2drec", bytes.substr(0, bytes.size() - 3));
+
+  absl::StatusOr<Recording> cut = ReadRecording(dir + "/cut.ss2drec");
+  ASSERT_FALSE(cut.ok());
+  EXPECT_EQ(cut.status().code(), absl::StatusCode::kDataLoss);
+  EXPECT_NE(cut.status().message().find("cut.ss2drec: truncated: entry 7"), std::string::npos)
+      << cut.status();
+  // Asked to, the complete entries before the cut replay.
+  absl::StatusOr<Recording> prefix = ReadRecording(dir + "/cut.ss2drec", /*allow_truncated=*/true);
+  ASSERT_TRUE(prefix.ok()) << prefix.status();
+  EXPECT_EQ(prefix->decision_count(), 3u);
+  EXPECT_NE(prefix->truncated.find("truncated"), std::string::npos);
+  // Cut inside the header: nothing to replay, even when allowed.
+  WriteBytes(dir + "/tiny.ss2drec", bytes.substr(0, 12));
+  EXPECT_FALSE(ReadRecording(dir + "/tiny.ss2drec", true).ok());
+}
+
+TEST(RecordingReaderTest, CorruptFilesAreClearErrors) {
+  const std::string dir = TempDir("corrupt");
+  const std::string bytes = ReadBytes(WriteSmallRecording(dir, 3));
+
+  absl::StatusOr<Recording> not_one = ParseRecording("hello world", "x.ss2drec");
+  ASSERT_FALSE(not_one.ok());
+  EXPECT_NE(not_one.status().message().find("x.ss2drec: not an ss2d session recording"),
+            std::string::npos)
+      << not_one.status();
+
+  // An absurd length prefix right after the magic.
+  std::string huge = bytes.substr(0, kRecordingMagic.size()) + "\xff\xff\xff\xff\x0f";
+  absl::StatusOr<Recording> bad_length = ParseRecording(huge, "h.ss2drec");
+  ASSERT_FALSE(bad_length.ok());
+  EXPECT_NE(bad_length.status().message().find("entry 1 at byte 8"), std::string::npos)
+      << bad_length.status();
+
+  // Garbage inside the second entry (the Hello): it must not parse as one.
+  std::string garbled = bytes;
+  const size_t header_size = static_cast<unsigned char>(bytes[kRecordingMagic.size()]);
+  const size_t hello_at = kRecordingMagic.size() + 1 + header_size;
+  for (size_t i = hello_at + 2; i < hello_at + 12 && i < garbled.size(); ++i) garbled[i] = '\xff';
+  absl::StatusOr<Recording> bad_entry = ParseRecording(garbled, "g.ss2drec");
+  ASSERT_FALSE(bad_entry.ok());
+  EXPECT_NE(bad_entry.status().message().find("g.ss2drec: entry 2"), std::string::npos)
+      << bad_entry.status();
+
+  // A header of a future format version.
+  std::string future(kRecordingMagic);
+  pb::RecordEntry header;
+  header.mutable_header()->set_format_version(kRecordingFormatVersion + 1);
+  AppendDelimited(header, &future);
+  absl::StatusOr<Recording> too_new = ParseRecording(future, "f.ss2drec");
+  ASSERT_FALSE(too_new.ok());
+  EXPECT_NE(too_new.status().message().find("format version 2 is not supported"), std::string::npos)
+      << too_new.status();
+
+  EXPECT_EQ(ReadRecording(dir + "/missing.ss2drec").status().code(), absl::StatusCode::kNotFound);
+}
+
+// The Hello and sensations of one real transcript (player_v18_vs_helios:
+// perception, against helios-base), the way the proxy builds them.
+struct Transcript {
+  pb::Hello hello;
+  std::vector<pb::ServerMessage> sensations;
+};
+
+Transcript LoadTranscript(const std::string& path) {
+  Transcript t;
+  t.hello.set_match_id("rec-test");
+  t.hello.set_team_name("SS2D");
+  t.hello.set_protocol_version(18);
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    absl::StatusOr<pb::ServerMessage> message = agent::ParseServerMessage(line);
+    if (!message.ok()) continue;
+    pb::InitParams* init = t.hello.mutable_init();
+    switch (message->body_case()) {
+      case pb::ServerMessage::kInit:
+        if (t.hello.unum() == 0) {
+          *init->mutable_init() = message->init();
+          t.hello.set_side(message->init().side());
+          t.hello.set_unum(message->init().unum());
+        }
+        break;
+      case pb::ServerMessage::kServerParam:
+        *init->mutable_server_param() = message->server_param();
+        break;
+      case pb::ServerMessage::kPlayerParam:
+        *init->mutable_player_param() = message->player_param();
+        break;
+      case pb::ServerMessage::kPlayerType:
+        *init->add_player_types() = message->player_type();
+        break;
+      default:
+        t.sensations.push_back(*std::move(message));
+    }
+  }
+  return t;
+}
+
+// Plays the transcript through a registry whose sessions record into `dir`
+// (the brain's --record_dir path); returns the decisions answered.
+int RecordTranscript(const std::string& dir, const std::string& strategy) {
+  Transcript t = LoadTranscript(std::string(SS2D_TEST_DATA_DIR) + "/player_v18_vs_helios.txt");
+  EXPECT_GT(t.hello.unum(), 0);
+  t.hello.set_strategy(strategy);
+  SessionFactories factories = DefaultSessionFactories();
+  factories.record_dir = dir;
+  SessionRegistry registry(SessionRegistry::Options{}, factories);
+  absl::StatusOr<SessionRegistry::Attached> attached = registry.Attach(t.hello);
+  EXPECT_TRUE(attached.ok()) << attached.status();
+  if (!attached.ok()) return 0;
+  pb::PlayerCommands previous;
+  uint64_t sequence = 0;
+  int decisions = 0;
+  // One request per think (synch mode), carrying the sensations since the
+  // previous one.
+  pb::DecisionRequest request;
+  for (const pb::ServerMessage& sensation : t.sensations) {
+    *request.add_messages() = sensation;
+    if (!sensation.has_think()) continue;
+    request.set_sequence(++sequence);
+    request.set_deadline_ms(40);
+    request.set_trigger(pb::DECISION_TRIGGER_THINK);
+    if (sequence > 1) *request.mutable_previous_sent() = previous;
+    absl::StatusOr<pb::Decision> decision = attached->session->Decide(
+        attached->token, request, SteadyClock::now(), DecisionTimingOptions{});
+    EXPECT_TRUE(decision.ok()) << decision.status();
+    if (!decision.ok()) break;
+    previous = decision->commands();
+    ++decisions;
+    request.Clear();
+  }
+  registry.Remove(*attached);  // the session ends: its recording is closed
+  return decisions;
+}
+
+TEST(ReplayTest, RecordedSessionReplaysToTheSameDecisions) {
+  const std::string dir = TempDir("replay");
+  const int decisions = RecordTranscript(dir, "");
+  ASSERT_GT(decisions, 20);
+  absl::StatusOr<std::vector<std::string>> files = RecordingFiles(dir);
+  ASSERT_TRUE(files.ok()) << files.status();
+  ASSERT_EQ(files->size(), 1u);
+  absl::StatusOr<Recording> recording = ReadRecording(files->front());
+  ASSERT_TRUE(recording.ok()) << recording.status();
+  ASSERT_EQ(recording->decision_count(), static_cast<size_t>(decisions));
+
+  absl::StatusOr<replay::SessionReplay> same = replay::Replay(*recording, {});
+  ASSERT_TRUE(same.ok()) << same.status();
+  EXPECT_EQ(same->decisions.size(), static_cast<size_t>(decisions));
+  EXPECT_EQ(same->identical, same->decisions.size()) << same->first_difference;
+  EXPECT_EQ(same->strategy, ::ss2d::kDefaultStrategyName);
+  EXPECT_EQ(same->recorded_strategy, ::ss2d::kDefaultStrategyName);
+  const std::string report = replay::LatencyReport({*same});
+  EXPECT_NE(report.find("identical decisions: " + std::to_string(decisions) + " of " +
+                        std::to_string(decisions) + " (100.00 %)"),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("world_update"), std::string::npos);
+
+  // Another strategy decides differently somewhere (and says which it was).
+  replay::ReplayOptions baseline;
+  baseline.strategy = "baseline";
+  absl::StatusOr<replay::SessionReplay> other = replay::Replay(*recording, baseline);
+  ASSERT_TRUE(other.ok()) << other.status();
+  EXPECT_EQ(other->decisions.size(), static_cast<size_t>(decisions));
+  EXPECT_LT(other->identical, other->decisions.size());
+  EXPECT_FALSE(other->first_difference.empty());
+
+  replay::ReplayOptions unknown;
+  unknown.strategy = "no_such_strategy";
+  absl::StatusOr<replay::SessionReplay> refused = replay::Replay(*recording, unknown);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.status().message().find("unknown strategy 'no_such_strategy'"),
+            std::string::npos);
+}
+
+TEST(ReplayTest, ChainStrategyRecordingReplaysIdentically) {
+  const std::string dir = TempDir("replay_chain");
+  const int decisions = RecordTranscript(dir, "chain");
+  ASSERT_GT(decisions, 20);
+  absl::StatusOr<Recording> recording = ReadRecording(RecordingFiles(dir)->front());
+  ASSERT_TRUE(recording.ok()) << recording.status();
+  absl::StatusOr<replay::SessionReplay> same = replay::Replay(*recording, {});
+  ASSERT_TRUE(same.ok()) << same.status();
+  EXPECT_EQ(same->recorded_strategy, "chain");
+  // The chain search is anytime: under a loaded machine a search may stop at
+  // its deadline after fewer nodes than in the recording. Every decision
+  // whose search expanded as many nodes as recorded must be the same.
+  size_t same_nodes = 0;
+  for (const replay::ReplayedDecision& d : same->decisions) {
+    if (d.nodes != d.recorded_nodes) continue;
+    ++same_nodes;
+    EXPECT_TRUE(d.identical) << "cycle " << d.cycle << " nodes " << d.nodes;
+  }
+  EXPECT_GT(same_nodes, same->decisions.size() / 2);
+}
+
+TEST(ReplayTest, PercentileIsNearestRank) {
+  EXPECT_EQ(replay::Percentile({}, 0.5), 0.0);
+  EXPECT_EQ(replay::Percentile({5, 1, 3, 2, 4}, 0.5), 3.0);
+  EXPECT_EQ(replay::Percentile({5, 1, 3, 2, 4}, 0.99), 5.0);
+  EXPECT_EQ(replay::Percentile({5, 1, 3, 2, 4}, 0.0), 1.0);
+}
+
+}  // namespace
+}  // namespace ss2d::serving

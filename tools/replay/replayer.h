@@ -1,0 +1,79 @@
+// Replayer: re-runs recorded sessions (service/serving/session_recorder.h)
+// offline, in this process, through the brain's own decision path: a
+// serving::Session made by the same factories as in the brain
+// (MakeWorldModelFor, and MakeStrategyFor / MakeStrategy), fed every
+// recorded Hello and DecisionRequest in order. For each decision it tells
+// whether the commands equal the recorded ones and what each stage took;
+// LatencyReport() turns many replays into the summary table.
+//
+// Determinism: the world models and strategies use no wall clock and no
+// unseeded randomness (the perception ball filter's generator has a fixed
+// seed per session), so a replay with the recorded strategy reproduces every
+// decision unless a search ran into its deadline (the chain search is
+// anytime); `nodes` differing is the sign of that.
+// Thread-compatible: one Replayer per thread.
+#ifndef SS2D_TOOLS_REPLAY_REPLAYER_H_
+#define SS2D_TOOLS_REPLAY_REPLAYER_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "service/serving/decision_trace.h"
+#include "service/serving/recording_reader.h"
+
+namespace ss2d::replay {
+
+struct ReplayOptions {
+  // A strategy by name (MakeStrategy) instead of the recorded one; "" =
+  // the one the session had (its Hello's).
+  std::string strategy;
+};
+
+// One replayed decision.
+struct ReplayedDecision {
+  int cycle = 0;
+  uint64_t sequence = 0;
+  bool identical = false;
+  // This run (Session::Decide's DecisionTimings).
+  int64_t world_update_us = 0;
+  int64_t decide_us = 0;
+  int64_t total_us = 0;
+  int64_t nodes = 0;
+  // What the brain measured when the decision was recorded.
+  int64_t recorded_world_update_us = 0;
+  int64_t recorded_decide_us = 0;
+  int64_t recorded_total_us = 0;
+  int64_t recorded_nodes = 0;
+};
+
+struct SessionReplay {
+  std::string path;
+  std::string session;            // match/team/unum
+  std::string strategy;           // that decided in the replay
+  std::string recorded_strategy;  // of the first recorded decision
+  std::vector<ReplayedDecision> decisions;
+  size_t identical = 0;
+  // The first differing decision, in words ("" when all are identical).
+  std::string first_difference;
+  // ReadRecording's note when the file was cut.
+  std::string truncated;
+};
+
+// Replays one recording. Errors: the strategy name is unknown, the Hello is
+// refused by the world model, a decision fails.
+absl::StatusOr<SessionReplay> Replay(const serving::Recording& recording,
+                                     const ReplayOptions& options,
+                                     serving::DecisionTraceWriter* trace = nullptr);
+
+// The summary: decisions and identical ones, then p50/p95/p99/max (ms) per
+// stage (world_update, decide, total) of the replay and of the recording.
+std::string LatencyReport(const std::vector<SessionReplay>& replays);
+
+// Exact nearest-rank percentile (q in [0, 1]) of `values` (sorted here).
+double Percentile(std::vector<int64_t> values, double q);
+
+}  // namespace ss2d::replay
+
+#endif  // SS2D_TOOLS_REPLAY_REPLAYER_H_
