@@ -195,7 +195,13 @@ BodyCmd ChainStrategy::OnBall(const DecisionContext& ctx, const DecisionBudget& 
       std::chrono::steady_clock::now() +
       std::chrono::microseconds(static_cast<int64_t>(config_.chain_budget_ms * 1000.0));
   req.deadline = std::min(budget.deadline, soft);
+  const auto search_start = std::chrono::steady_clock::now();
   OnBallAction action = planner_ ? planner_->Plan(ctx, req) : rules_.Plan(ctx, req);
+  search_stats_.nodes_expanded = action.nodes;
+  search_stats_.depth_reached = action.depth;
+  search_stats_.search_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                                std::chrono::steady_clock::now() - search_start)
+                                .count();
   if (set_play &&
       (action.kind == OnBallAction::Kind::kDribble || action.kind == OnBallAction::Kind::kHold)) {
     // One kick only in set plays.
@@ -269,6 +275,7 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
   }
   UpdateMemory(world);
   if (stats != nullptr) *stats = DecisionStats{};
+  search_stats_ = DecisionStats{};
   const ServerParam& sp = params.server;
   const SelfState& self = world.self;
 
@@ -325,10 +332,8 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
 
   view_.Apply(ctx, look, &cmds);
   cmds.say = DecideSay(ctx, kick, config_.say);
-  if (stats != nullptr && last_action_) {
-    stats->nodes_expanded = last_action_->nodes;
-    stats->depth_reached = last_action_->depth;
-  }
+  // Only this decision's search (last_action_ may be from an earlier one).
+  if (stats != nullptr) *stats = search_stats_;
   return cmds;
 }
 

@@ -75,6 +75,8 @@ class ChainStrategy : public Strategy {
   std::unique_ptr<SkillModels> models_;
 
   std::optional<OnBallAction> last_action_;
+  // The on-ball search of the current decision (reset by each Decide).
+  DecisionStats search_stats_;
   PlayMode mode_;
   int mode_elapsed_ = 0;
   bool has_mode_ = false;

@@ -25,6 +25,9 @@ struct DecisionBudget {
 struct DecisionStats {
   int nodes_expanded = 0;
   int depth_reached = 0;
+  // Wall time of the on-ball planner (the search) in this decision, in
+  // microseconds; 0 when the player did not plan with the ball.
+  int64_t search_us = 0;
 };
 
 class Strategy {

@@ -327,6 +327,7 @@ class BrainService::Stream final
           p[Stage::kReply] = timings->reply_us();
           p[Stage::kNodes] = timings->nodes_expanded();
           p[Stage::kDepth] = timings->depth_reached();
+          p[Stage::kSearch] = timings->search_us();
           flight.session_metrics = session.metrics();
           flight.series_metrics = CurrentSeries(session.key(), info.strategy);
           if (service_->trace_ != nullptr) {

@@ -45,7 +45,8 @@ std::string TraceLine(const TraceRecord& r) {
     absl::StrAppend(&line, ",\"", StageName(StageAt(i)), "_us\":", r.profile.values[i]);
   }
   absl::StrAppend(&line, ",\"nodes\":", r.profile[Stage::kNodes],
-                  ",\"depth\":", r.profile[Stage::kDepth], "}\n");
+                  ",\"depth\":", r.profile[Stage::kDepth],
+                  ",\"search_us\":", r.profile[Stage::kSearch], "}\n");
   return line;
 }
 

@@ -2,9 +2,10 @@
 // one JSON object per line:
 //   {"t":1765598400.123456,"session":"s1","match":"m","team":"A","unum":7,
 //    "strategy":"chain","cycle":12,"seq":13,"validate_us":3,"queued_us":5,
-//    ...,"total_us":812,"nodes":120,"depth":3}
+//    ...,"total_us":812,"nodes":120,"depth":3,"search_us":650}
 // t is the wall-clock time the request was read (Unix seconds); the stage
-// fields are those of metrics.h (<stage>_us), then nodes and depth.
+// fields are those of metrics.h (<stage>_us), then nodes, depth and the
+// on-ball search's wall time (search_us, part of decide_us).
 //
 // Write() only appends the line to a buffer (never file I/O on the caller's
 // thread, which may be gRPC's); a writer thread flushes the buffer to the

@@ -27,6 +27,8 @@ absl::string_view StageName(Stage stage) {
       return "nodes";
     case Stage::kDepth:
       return "depth";
+    case Stage::kSearch:
+      return "search";
   }
   return "unknown";
 }

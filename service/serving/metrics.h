@@ -42,8 +42,9 @@ enum class Stage : int {
   kTotal,         // request read -> write done
   kNodes,         // DecisionStats::nodes_expanded
   kDepth,         // DecisionStats::depth_reached
+  kSearch,        // DecisionStats::search_us (inside kDecide)
 };
-inline constexpr int kStageCount = 10;
+inline constexpr int kStageCount = 11;
 inline constexpr int kLatencyStageCount = 8;  // kValidate..kTotal
 absl::string_view StageName(Stage stage);
 inline Stage StageAt(int index) { return static_cast<Stage>(index); }

@@ -140,6 +140,7 @@ absl::StatusOr<pb::Decision> Session::Decide(uint64_t owner, const pb::DecisionR
   timings->set_total_us(Micros(built - received));
   timings->set_nodes_expanded(stats.nodes_expanded);
   timings->set_depth_reached(stats.depth_reached);
+  timings->set_search_us(stats.search_us);
   if (info != nullptr) {
     info->stats = stats;
     info->strategy = strategy_->name();

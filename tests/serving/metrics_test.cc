@@ -108,11 +108,13 @@ TEST(DecisionTraceTest, LineHasEveryField) {
   record.profile[Stage::kDecide] = 800;
   record.profile[Stage::kNodes] = 120;
   record.profile[Stage::kDepth] = 3;
+  record.profile[Stage::kSearch] = 650;
   EXPECT_EQ(TraceLine(record),
             "{\"t\":1765598400.123456,\"session\":\"s1\",\"match\":\"m\",\"team\":\"A\\u000aB\","
             "\"unum\":7,\"strategy\":\"chain\",\"cycle\":12,\"seq\":13,\"validate_us\":0,"
             "\"queued_us\":0,\"world_update_us\":0,\"decide_us\":800,\"reply_us\":0,"
-            "\"send_wait_us\":0,\"write_us\":0,\"total_us\":0,\"nodes\":120,\"depth\":3}\n");
+            "\"send_wait_us\":0,\"write_us\":0,\"total_us\":0,\"nodes\":120,\"depth\":3,"
+            "\"search_us\":650}\n");
 }
 
 TEST(AdminTokenTest, BearerTokenMustMatch) {

@@ -54,7 +54,8 @@ std::chrono::system_clock::time_point Deadline() {
   return std::chrono::system_clock::now() + std::chrono::seconds(30);
 }
 
-// A strategy that reports a search: nodes = 40 + cycle, depth 3.
+// A strategy that reports a search: nodes = 40 + cycle, depth 3, search
+// time 100 + cycle us.
 class SearchingStrategy final : public Strategy {
  public:
   std::string name() const override { return "searching"; }
@@ -62,6 +63,7 @@ class SearchingStrategy final : public Strategy {
                         const DecisionBudget& /*budget*/, DecisionStats* stats) override {
     stats->nodes_expanded = 40 + world.cycle;
     stats->depth_reached = 3;
+    stats->search_us = 100 + world.cycle;
     PlayerCommands commands;
     commands.body = TurnCmd{10.0};
     return commands;
@@ -213,6 +215,7 @@ TEST_F(OpsTest, DecisionTimingsCarryStagesAndSearchCounts) {
     const pb::DecisionTimings& t = d.timings();
     EXPECT_EQ(t.nodes_expanded(), 40 + d.cycle());
     EXPECT_EQ(t.depth_reached(), 3);
+    EXPECT_EQ(t.search_us(), 100 + d.cycle());
     EXPECT_GE(t.validate_us(), 0);
     EXPECT_GE(t.reply_us(), 0);
     EXPECT_GE(t.total_us(), t.queued_us() + t.world_update_us() + t.decide_us() + t.reply_us());
@@ -243,7 +246,7 @@ TEST_F(OpsTest, GetStatsReflectsDecisions) {
   EXPECT_LE(total->p99(), total->max());
   EXPECT_EQ(total->bucket_counts_size(), kBuckets);
   for (const char* stage : {"validate", "queued", "world_update", "decide", "reply", "send_wait",
-                            "write", "nodes", "depth"}) {
+                            "write", "nodes", "depth", "search"}) {
     ASSERT_NE(FindStage(stats.overall(), stage), nullptr) << stage;
     EXPECT_EQ(FindStage(stats.overall(), stage)->count(), 9u) << stage;
   }
@@ -523,7 +526,7 @@ TEST_F(OpsTest, DecisionTraceHasOneLinePerDecision) {
   EXPECT_THAT(lines[0], HasSubstr("\"match\":\"m\\\"1\",\"team\":\"A\",\"unum\":7"));
   EXPECT_THAT(lines[0], HasSubstr("\"strategy\":\"searching\",\"cycle\":1,\"seq\":1"));
   EXPECT_THAT(lines[3], HasSubstr("\"cycle\":4,\"seq\":4"));
-  EXPECT_THAT(lines[3], HasSubstr("\"nodes\":44,\"depth\":3}"));
+  EXPECT_THAT(lines[3], HasSubstr("\"nodes\":44,\"depth\":3,\"search_us\":104}"));
   for (const char* field :
        {"\"t\":", "\"session\":", "\"validate_us\":", "\"queued_us\":", "\"world_update_us\":",
         "\"decide_us\":", "\"reply_us\":", "\"send_wait_us\":", "\"write_us\":", "\"total_us\":"}) {

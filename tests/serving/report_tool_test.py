@@ -66,6 +66,35 @@ class ReportToolTest(unittest.TestCase):
             self.assertTrue(root.tag.endswith("svg"), name)
             self.assertGreater(len(list(root)), 10, name)
 
+    def test_search_summary_counts_only_decisions_with_a_search(self):
+        trace = os.path.join(self.dir.name, "search.jsonl")
+        with open(trace, "w") as f:
+            for cycle in range(1, 101):
+                record = json.loads(trace_line(cycle, "A", 7, 500))
+                # Every 4th decision searched: 1..25 ms, nodes 10 * search ms.
+                if cycle % 4 == 0:
+                    record["search_us"] = cycle // 4 * 1000
+                    record["nodes"] = cycle // 4 * 10
+                else:
+                    record["search_us"] = 0
+                    record["nodes"] = 0
+                f.write(json.dumps(record) + "\n")
+        result = self.run_report(trace)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("-- on-ball search: 25 decisions", result.stdout)
+        lines = result.stdout.splitlines()
+        start = lines.index("-- on-ball search: 25 decisions")
+        search = lines[start + 1].split()
+        self.assertEqual(search[:2], ["search", "ms"])
+        self.assertEqual(search[2:], ["25", "13.000", "24.000", "25.000", "25.000"])
+        nodes = lines[start + 2].split()
+        self.assertEqual(nodes, ["nodes", "25", "130", "240", "250", "250"])
+
+    def test_no_search_section_without_search_time(self):
+        result = self.run_report(self.trace)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertNotIn("on-ball search", result.stdout)
+
     def test_group_by_strategy(self):
         result = self.run_report("--by", "strategy", self.trace)
         self.assertEqual(result.returncode, 0, result.stderr)
