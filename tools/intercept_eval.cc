@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_format.h"
 #include "service/physics/intercept_table.h"
+#include "service/physics/tackle_and_catch.h"
 
 namespace ss2d {
 namespace intercept_eval {
@@ -31,17 +32,44 @@ bool Controls(const MatchParams& params, const rcg::Player& p, const rcg::Ball& 
   return p.goalie() && d <= t.max_catchable_dist && InOwnPenaltyArea(params.server, p, b.x, b.y);
 }
 
-// A player of `cur` whose kick/tackle/catch counter rose since `prev`.
-const rcg::Player* Kicker(const rcg::Show& prev, const rcg::Show& cur) {
+// A player of `cur` whose kick/tackle/catch counter rose since `prev`
+// and who could touch `prev`'s ball (see the header); `touch` gets how.
+const rcg::Player* Kicker(const MatchParams& params, const rcg::Show& prev, const rcg::Show& cur,
+                          bool legacy, Touch* touch) {
+  const rcg::Player* best = nullptr;
+  double best_d = 1e18;
   for (const rcg::Player& p : cur.players) {
     const rcg::Player* q = prev.Find(p.side, p.unum);
     if (q == nullptr) continue;
-    if (p.kick_count > q->kick_count || p.tackle_count > q->tackle_count ||
-        p.catch_count > q->catch_count) {
+    const bool kicked = p.kick_count > q->kick_count;
+    const bool tackled = p.tackle_count > q->tackle_count;
+    const bool caught = p.catch_count > q->catch_count;
+    if (!kicked && !tackled && !caught) continue;
+    Touch how = kicked ? Touch::kKick : tackled ? Touch::kTackle : Touch::kCatch;
+    if (legacy) {
+      if (touch != nullptr) *touch = how;
       return &p;
     }
+    const PlayerType& t = params.Type(q->type);
+    const double d = Dist(q->x, q->y, prev.ball.x, prev.ball.y);
+    bool can = false;
+    if (kicked) can = d <= t.kickable_area + 1e-6;
+    if (!can && tackled) {
+      can = TackleSuccessProbability(params.server, Vector2D(q->x, q->y), q->body,
+                                     Vector2D(prev.ball.x, prev.ball.y)) > 0.0;
+      if (can) how = Touch::kTackle;
+    }
+    if (!can && caught) {
+      can = d <= t.max_catchable_dist + 1e-6;
+      if (can) how = Touch::kCatch;
+    }
+    if (can && d < best_d) {
+      best = &p;
+      best_d = d;
+      if (touch != nullptr) *touch = how;
+    }
   }
-  return nullptr;
+  return best;
 }
 
 bool BallDeflected(const ServerParam& sp, const rcg::Show& prev, const rcg::Show& cur) {
@@ -78,9 +106,25 @@ MatchParams ParamsFromLog(const rcg::Log& log) {
   return params;
 }
 
-Result Evaluate(const rcg::Log& log, const MatchParams& params, int horizon) {
+const char* TouchName(Touch t) {
+  switch (t) {
+    case Touch::kKickable:
+      return "kickable";
+    case Touch::kKick:
+      return "kick";
+    case Touch::kTackle:
+      return "tackle";
+    case Touch::kCatch:
+      return "catch";
+  }
+  return "?";
+}
+
+Result Evaluate(const rcg::Log& log, const MatchParams& params, const EvalOptions& options) {
   Result r;
-  const InterceptEstimator estimator(params);
+  const int horizon = options.horizon;
+  const bool legacy = options.legacy_attribution;
+  const InterceptEstimator estimator(params, options.estimator);
   const ServerParam& sp = params.server;
   for (size_t i = 1; i < log.shows.size(); ++i) {
     const rcg::Show& prev = log.shows[i - 1];
@@ -88,7 +132,7 @@ Result Evaluate(const rcg::Log& log, const MatchParams& params, int horizon) {
     if (cur.play_mode != "play_on" || prev.play_mode != "play_on" || cur.cycle != prev.cycle + 1) {
       continue;
     }
-    const rcg::Player* kicker = Kicker(prev, cur);
+    const rcg::Player* kicker = Kicker(params, prev, cur, legacy, nullptr);
     if (kicker == nullptr || !BallDeflected(sp, prev, cur)) continue;
     ++r.kicks;
     bool free = true;
@@ -104,6 +148,8 @@ Result Evaluate(const rcg::Log& log, const MatchParams& params, int horizon) {
     e.kicker_unum = kicker->unum;
     const BallKinematics ball{Vector2D(cur.ball.x, cur.ball.y), Vector2D(cur.ball.vx, cur.ball.vy)};
     std::vector<int> cycles(cur.players.size(), InterceptResult::kNever);
+    std::vector<bool> by_tackle(cur.players.size(), false);
+    std::vector<double> margin(cur.players.size(), 0.0);
     int best = -1;
     double best_d = 0.0;
     for (size_t k = 0; k < cur.players.size(); ++k) {
@@ -115,8 +161,13 @@ Result Evaluate(const rcg::Log& log, const MatchParams& params, int horizon) {
       ip.goalie = p.goalie();
       ip.ours = p.side == 'l';
       if ((p.state & (rcg::kStateTackle | rcg::kStateFoulCharged)) != 0) ip.frozen = 5;
-      cycles[k] = estimator.Estimate(ip, ball).cycles;
-      const double d = Dist(p.x, p.y, cur.ball.x, cur.ball.y);
+      const InterceptResult est = estimator.Estimate(ip, ball);
+      cycles[k] = est.cycles;
+      by_tackle[k] = est.by_tackle;
+      margin[k] = est.margin;
+      // Ties: the larger margin (EvalOptions::tie_by_margin), else the
+      // nearer player.
+      const double d = options.tie_by_margin ? -margin[k] : Dist(p.x, p.y, cur.ball.x, cur.ball.y);
       if (best < 0 || cycles[k] < cycles[static_cast<size_t>(best)] ||
           (cycles[k] == cycles[static_cast<size_t>(best)] && d < best_d)) {
         best = static_cast<int>(k);
@@ -128,10 +179,12 @@ Result Evaluate(const rcg::Log& log, const MatchParams& params, int horizon) {
     e.predicted_side = bp.side;
     e.predicted_unum = bp.unum;
     e.predicted_cycles = cycles[static_cast<size_t>(best)];
+    e.predicted_by_tackle = by_tackle[static_cast<size_t>(best)];
     e.tied = 0;
     for (int c : cycles) e.tied += c == e.predicted_cycles ? 1 : 0;
     // What happened.
     const rcg::Player* actual = nullptr;
+    Touch touch = Touch::kKickable;
     bool out = false;
     size_t j = i + 1;
     for (; j < log.shows.size() && static_cast<int>(j - i) <= horizon; ++j) {
@@ -142,7 +195,7 @@ Result Evaluate(const rcg::Log& log, const MatchParams& params, int horizon) {
         break;
       }
       // Kicks/tackles of step j-1 -> j were executed on show j-1's ball.
-      if (const rcg::Player* k = Kicker(sp_prev, s);
+      if (const rcg::Player* k = Kicker(params, sp_prev, s, legacy, &touch);
           k != nullptr && BallDeflected(sp, sp_prev, s)) {
         actual = sp_prev.Find(k->side, k->unum);
         --j;
@@ -155,6 +208,7 @@ Result Evaluate(const rcg::Log& log, const MatchParams& params, int horizon) {
         if (d < nearest) {
           nearest = d;
           actual = &p;
+          touch = Touch::kKickable;
         }
       }
       if (actual != nullptr) break;
@@ -166,6 +220,12 @@ Result Evaluate(const rcg::Log& log, const MatchParams& params, int horizon) {
     e.actual_side = actual->side;
     e.actual_unum = actual->unum;
     e.actual_cycles = static_cast<int>(j - i);
+    e.touch = touch;
+    {
+      const rcg::Show& ts = log.shows[j < log.shows.size() ? j : log.shows.size() - 1];
+      const rcg::Player* tp = ts.Find(actual->side, actual->unum);
+      if (tp != nullptr) e.touch_dist = Dist(tp->x, tp->y, ts.ball.x, ts.ball.y);
+    }
     for (size_t k = 0; k < cur.players.size(); ++k) {
       if (cur.players[k].side == actual->side && cur.players[k].unum == actual->unum) {
         e.actual_predicted_cycles = cycles[k];
@@ -176,6 +236,17 @@ Result Evaluate(const rcg::Log& log, const MatchParams& params, int horizon) {
     r.exact_cycles += e.actual_predicted_cycles == e.actual_cycles ? 1 : 0;
     r.not_too_slow += e.actual_predicted_cycles <= e.actual_cycles ? 1 : 0;
     r.near_fastest += e.actual_predicted_cycles <= e.predicted_cycles + 1 ? 1 : 0;
+    if (!e.correct()) {
+      if (e.actual_predicted_cycles > e.actual_cycles) {
+        ++r.miss_model_slow;
+        ++r.miss_slow_by_touch[static_cast<int>(e.touch)];
+      } else if (e.actual_predicted_cycles == e.predicted_cycles) {
+        ++r.miss_tie;
+      } else {
+        ++r.miss_not_taken;
+        if (e.predicted_side == 'l') ++r.miss_not_taken_ours;
+      }
+    }
     r.events.push_back(e);
   }
   return r;
@@ -199,17 +270,25 @@ std::string ResultText(const Result& r, bool list_misses) {
                         r.events.size(), r.correct, pct(r.correct), r.team_correct,
                         pct(r.team_correct), r.exact_cycles, pct(r.exact_cycles), r.not_too_slow,
                         pct(r.not_too_slow), r.near_fastest, pct(r.near_fastest));
+  absl::StrAppendFormat(&out,
+                        "  misses: %d model too slow for the actual player (kickable %d, kick %d, "
+                        "tackle %d, catch %d), %d ties, %d predicted player did not take it "
+                        "(%d of them left team)\n",
+                        r.miss_model_slow, r.miss_slow_by_touch[0], r.miss_slow_by_touch[1],
+                        r.miss_slow_by_touch[2], r.miss_slow_by_touch[3], r.miss_tie,
+                        r.miss_not_taken, r.miss_not_taken_ours);
   if (list_misses) {
     for (const Event& e : r.events) {
       const bool slow = e.actual_predicted_cycles > e.actual_cycles;
       if (e.correct() && !slow) continue;
       absl::StrAppendFormat(&out,
-                            "  %s t=%d kicker %c%d: predicted %c%d in %d (tied %d), actual %c%d "
-                            "in %d (predicted %d)\n",
+                            "  %s t=%d kicker %c%d: predicted %c%d in %d%s (tied %d), actual %c%d "
+                            "in %d (predicted %d) by %s at %.2f m\n",
                             e.correct() ? "slow" : "miss", e.cycle, e.kicker_side, e.kicker_unum,
-                            e.predicted_side, e.predicted_unum, e.predicted_cycles, e.tied,
-                            e.actual_side, e.actual_unum, e.actual_cycles,
-                            e.actual_predicted_cycles);
+                            e.predicted_side, e.predicted_unum, e.predicted_cycles,
+                            e.predicted_by_tackle ? " by tackle" : "", e.tied, e.actual_side,
+                            e.actual_unum, e.actual_cycles, e.actual_predicted_cycles,
+                            TouchName(e.touch), e.touch_dist);
     }
   }
   return out;

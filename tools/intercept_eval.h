@@ -8,11 +8,25 @@
 // penalty area, the catchable distance). From the true state of show t the
 // estimator predicts each on-field player's cycles to control the ball; the
 // predicted first is the minimum (ties broken by the current distance to
-// the ball). The actual first is the first player in the following shows
-// with the ball within its kickable area (goalie: catchable distance in its
+// the ball, or by the estimate's margin with tie_by_margin). The actual first is the first player
+// in the following shows with the ball within its kickable area (goalie: catchable distance in its
 // own penalty area) or who kicks/tackles it. Events where the play mode
 // leaves play_on (out of play, goal, foul) before anyone gets the ball, or
 // nobody gets it within `horizon` cycles, are excluded.
+//
+// Who kicked / tackled: a player whose kick, tackle or catch counter rose
+// and who could touch the ball of the show before (kick: within its
+// kickable area; tackle: the ball ahead within tackle_dist / tackle_width;
+// catch: within the catchable distance), the nearest such if several. A
+// counter also rises on a tackle that misses, so with `legacy_attribution`
+// (the first tool version) the first player with any risen counter is
+// taken instead, wherever he is.
+//
+// Misses are classified: `model_slow` (the actual first player was faster
+// than his estimate: the model is wrong for him), `tie` (the actual one was
+// predicted as fast as the predicted one), else `not_taken` (the predicted
+// player was predicted faster than the one who got there: he did not go,
+// or not the model's way).
 #ifndef SS2D_TOOLS_INTERCEPT_EVAL_H_
 #define SS2D_TOOLS_INTERCEPT_EVAL_H_
 
@@ -20,6 +34,7 @@
 #include <vector>
 
 #include "service/params/match_params.h"
+#include "service/physics/intercept_table.h"
 #include "tools/rcg_reader.h"
 
 namespace ss2d {
@@ -27,6 +42,19 @@ namespace intercept_eval {
 
 // Server defaults with the log's (player_type ...) lines as types.
 MatchParams ParamsFromLog(const rcg::Log& log);
+
+struct EvalOptions {
+  int horizon = 100;
+  bool legacy_attribution = false;
+  // Break ties in the predicted cycles by InterceptResult::margin (more
+  // margin first) instead of the current distance to the ball.
+  bool tie_by_margin = false;
+  InterceptEstimator::Options estimator;
+};
+
+// How the actual first player got the ball.
+enum class Touch { kKickable, kKick, kTackle, kCatch };
+const char* TouchName(Touch t);
 
 struct Event {
   int cycle = 0;
@@ -42,6 +70,11 @@ struct Event {
   int actual_cycles = 0;
   // The estimator's cycles for the actual first player.
   int actual_predicted_cycles = 0;
+  Touch touch = Touch::kKickable;
+  // Distance of the actual player to the ball at the touch.
+  double touch_dist = 0.0;
+  // The predicted player's estimate was by a tackle.
+  bool predicted_by_tackle = false;
   bool correct() const { return predicted_side == actual_side && predicted_unum == actual_unum; }
   bool team_correct() const { return predicted_side == actual_side; }
 };
@@ -61,9 +94,20 @@ struct Result {
   // actual player's predicted cycles <= the predicted minimum + 1 (right,
   // or within one cycle of the predicted first)
   int near_fastest = 0;
+  // Misses by class (see above) and, for model_slow, by touch kind.
+  int miss_model_slow = 0;
+  int miss_tie = 0;
+  int miss_not_taken = 0;
+  int miss_not_taken_ours = 0;  // ... of those, the predicted player was ours (left)
+  int miss_slow_by_touch[4] = {0, 0, 0, 0};
 };
 
-Result Evaluate(const rcg::Log& log, const MatchParams& params, int horizon = 100);
+Result Evaluate(const rcg::Log& log, const MatchParams& params, const EvalOptions& options);
+inline Result Evaluate(const rcg::Log& log, const MatchParams& params, int horizon = 100) {
+  EvalOptions o;
+  o.horizon = horizon;
+  return Evaluate(log, params, o);
+}
 
 std::string ResultText(const Result& r, bool list_misses);
 

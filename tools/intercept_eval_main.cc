@@ -1,6 +1,11 @@
-// ss2d-intercept-eval RCG [--misses]: scores InterceptEstimator's
-// predicted first player to a free ball against a match's .rcg.
+// ss2d-intercept-eval RCG [--misses] [--legacy] [--tackle P] [--angled]:
+// scores InterceptEstimator's predicted first player to a free ball
+// against a match's .rcg. --legacy: the first version's kicker attribution
+// (any risen counter); --tackle P: a tackle with success probability >= P
+// counts as reaching the ball; --angled: angled dashes without a turn;
+// --tie-margin: equal predictions broken by the estimate's margin.
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "tools/intercept_eval.h"
@@ -9,10 +14,24 @@
 int main(int argc, char** argv) {
   std::string rcg;
   bool misses = false;
+  ss2d::intercept_eval::EvalOptions options;
+  bool bad = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--misses") {
       misses = true;
+    } else if (a == "--legacy") {
+      options.legacy_attribution = true;
+    } else if (a == "--tie-margin") {
+      options.tie_by_margin = true;
+    } else if (a == "--angled") {
+      options.estimator.allow_angled_dash = true;
+    } else if (a == "--tackle" && i + 1 < argc) {
+      char* end = nullptr;
+      options.estimator.tackle_probability = std::strtod(argv[++i], &end);
+      bad = bad || end == nullptr || *end != '\0' ||
+            !(options.estimator.tackle_probability >= 0.0 &&
+              options.estimator.tackle_probability < 1.0);
     } else if (rcg.empty()) {
       rcg = a;
     } else {
@@ -20,8 +39,11 @@ int main(int argc, char** argv) {
       break;
     }
   }
-  if (rcg.empty()) {
-    std::fprintf(stderr, "usage: %s RCG [--misses]\n", argv[0]);
+  if (rcg.empty() || bad) {
+    std::fprintf(
+        stderr,
+        "usage: %s RCG [--misses] [--legacy] [--tackle P(0..1)] [--angled] [--tie-margin]\n",
+        argv[0]);
     return 2;
   }
   absl::StatusOr<ss2d::rcg::Log> log = ss2d::rcg::ReadRcgFile(rcg);
@@ -32,7 +54,7 @@ int main(int argc, char** argv) {
   const ss2d::MatchParams params = ss2d::intercept_eval::ParamsFromLog(*log);
   std::printf("%s vs %s, %zu shows, %zu player types\n", log->left_team.c_str(),
               log->right_team.c_str(), log->shows.size(), log->player_types.size());
-  const ss2d::intercept_eval::Result r = ss2d::intercept_eval::Evaluate(*log, params);
+  const ss2d::intercept_eval::Result r = ss2d::intercept_eval::Evaluate(*log, params, options);
   std::fputs(ss2d::intercept_eval::ResultText(r, misses).c_str(), stdout);
   return 0;
 }

@@ -126,6 +126,9 @@ absl::Status ParsePlayer(const Node& n, Player* p) {
     const std::string_view tag = c.children[0].atom;
     if (tag == "s") {
       Num(c.Child(1), &p->stamina);
+      Num(c.Child(2), &p->effort);
+      Num(c.Child(3), &p->recovery);
+      Num(c.Child(4), &p->capacity);
     } else if (tag == "c") {
       Int(c.Child(1), &p->kick_count);
       Int(c.Child(2), &p->dash_count);

@@ -54,6 +54,9 @@ struct Player {
   double body = 0.0;  // degrees, global
   double neck = 0.0;  // relative to the body
   double stamina = 0.0;
+  double effort = 1.0;
+  double recovery = 1.0;
+  double capacity = 0.0;
   // Command counters from (c ...).
   int kick_count = 0;
   int dash_count = 0;

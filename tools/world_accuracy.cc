@@ -230,6 +230,19 @@ const char* BucketName(int bucket) {
   return bucket >= 0 && bucket < kBuckets ? kNames[bucket] : "?";
 }
 
+int DistBand(double dist) {
+  static constexpr double kUpper[kDistBands - 1] = {5.0, 10.0, 20.0, 30.0, 40.0};
+  for (int b = 0; b < kDistBands - 1; ++b) {
+    if (dist < kUpper[b]) return b;
+  }
+  return kDistBands - 1;
+}
+
+const char* DistBandName(int band) {
+  static const char* kNames[kDistBands] = {"0-5", "5-10", "10-20", "20-30", "30-40", ">=40"};
+  return band >= 0 && band < kDistBands ? kNames[band] : "?";
+}
+
 void CountIdentity(const std::vector<TracePlayer>& estimated, const rcg::Show& truth,
                    char self_side, int self_unum, double max_dist, IdentityCount* count) {
   for (const TracePlayer& e : estimated) {
@@ -280,7 +293,13 @@ void Accumulator::Add(const TraceLine& line) {
       {self_err, static_cast<double>(line.cycle), static_cast<double>(line.unum)});
   const double ball_err = Dist(line.ball_x, line.ball_y, show.ball.x, show.ball.y);
   ball_all_.push_back(ball_err);
-  if (line.ball_pos_count == 0) ball_seen_.push_back(ball_err);
+  if (line.ball_pos_count == 0) {
+    ball_seen_.push_back(ball_err);
+    const double true_dist = Dist(show.ball.x, show.ball.y, me->x, me->y);
+    ball_seen_dist_[static_cast<size_t>(DistBand(true_dist))].push_back(ball_err);
+    ball_seen_rel_.push_back(Dist(line.ball_x - line.self_x, line.ball_y - line.self_y,
+                                  show.ball.x - me->x, show.ball.y - me->y));
+  }
   for (const TracePlayer& p : line.players) {
     if (p.unum == 0) continue;  // position error needs the identity
     const rcg::Player* t = show.Find(p.side, p.unum);
@@ -296,6 +315,8 @@ Report Accumulator::Finish() const {
   r.self = Summarize(self_);
   r.ball_seen = Summarize(ball_seen_);
   r.ball_all = Summarize(ball_all_);
+  r.ball_seen_rel = Summarize(ball_seen_rel_);
+  for (size_t b = 0; b < kDistBands; ++b) r.ball_seen_by_dist[b] = Summarize(ball_seen_dist_[b]);
   for (size_t b = 0; b < kBuckets; ++b) {
     r.teammates[b] = Summarize(mates_[b]);
     r.opponents[b] = Summarize(opps_[b]);
@@ -345,6 +366,11 @@ std::string ReportText(const Report& r) {
   StatText("self", r.self, &out);
   StatText("ball seen (pos_count 0)", r.ball_seen, &out);
   StatText("ball all", r.ball_all, &out);
+  for (int b = 0; b < kDistBands; ++b) {
+    StatText(absl::StrCat("ball seen, ", DistBandName(b), " m"),
+             r.ball_seen_by_dist[static_cast<size_t>(b)], &out);
+  }
+  StatText("ball seen, rel. to self", r.ball_seen_rel, &out);
   for (int b = 0; b < kBuckets; ++b) {
     StatText(absl::StrCat("teammates pos_count ", BucketName(b)),
              r.teammates[static_cast<size_t>(b)], &out);
@@ -375,6 +401,14 @@ std::string ReportJson(const Report& r) {
   StatJson("ball_seen", r.ball_seen, &out);
   out += ",";
   StatJson("ball_all", r.ball_all, &out);
+  out += ",";
+  StatJson("ball_seen_rel", r.ball_seen_rel, &out);
+  out += ",\"ball_seen_by_dist\":{";
+  for (int b = 0; b < kDistBands; ++b) {
+    if (b > 0) out += ",";
+    StatJson(DistBandName(b), r.ball_seen_by_dist[static_cast<size_t>(b)], &out);
+  }
+  out += "}";
   for (const char* who : {"teammates", "opponents"}) {
     absl::StrAppendFormat(&out, ",\"%s\":{", who);
     const auto& stats = std::string_view(who) == "teammates" ? r.teammates : r.opponents;

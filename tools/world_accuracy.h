@@ -14,6 +14,12 @@
 // player is matched to the nearest true player (any side) and counts as
 // right when that true player's side equals the estimated side and, where
 // the estimated unum is not 0, the unum too.
+//
+// Breakdown of the seen ball (diagnosis; the headline stays ball_seen):
+// by the TRUE self-to-ball distance (bands 0-5, 5-10, 10-20, 20-30, 30-40,
+// >= 40 m), and the error of the ball relative to self (estimated ball -
+// estimated self against true ball - true self), which leaves out the
+// self-localization error.
 #ifndef SS2D_TOOLS_WORLD_ACCURACY_H_
 #define SS2D_TOOLS_WORLD_ACCURACY_H_
 
@@ -85,6 +91,11 @@ struct IdentityCount {
 void CountIdentity(const std::vector<TracePlayer>& estimated, const rcg::Show& truth,
                    char self_side, int self_unum, double max_dist, IdentityCount* count);
 
+// The true-distance bands of the seen-ball breakdown.
+inline constexpr int kDistBands = 6;
+int DistBand(double dist);
+const char* DistBandName(int band);
+
 struct Report {
   size_t lines = 0;
   size_t lines_scored = 0;
@@ -93,6 +104,9 @@ struct Report {
   Stat self;
   Stat ball_seen;
   Stat ball_all;
+  // Seen ball by true distance band, and relative to self.
+  std::array<Stat, kDistBands> ball_seen_by_dist;
+  Stat ball_seen_rel;
   std::array<Stat, kBuckets> teammates;
   std::array<Stat, kBuckets> opponents;
   IdentityCount identity;
@@ -111,7 +125,8 @@ class Accumulator {
  private:
   const rcg::Log* log_;
   Report counts_;
-  std::vector<double> self_, ball_seen_, ball_all_;
+  std::vector<double> self_, ball_seen_, ball_all_, ball_seen_rel_;
+  std::array<std::vector<double>, kDistBands> ball_seen_dist_;
   std::array<std::vector<double>, kBuckets> mates_, opps_;
   std::vector<std::array<double, 3>> self_errors_;
 };

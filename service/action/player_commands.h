@@ -28,6 +28,9 @@ enum class ViewWidthCmd { kNarrow, kNormal, kWide };
 
 struct AttentionCmd { bool off = true; bool our_team = true; int unum = 0; };
 struct PointToCmd { bool off = true; double distance = 0.0; double direction = 0.0; };
+// v18 (change_focus dist dir): moments added to the focus distance (m) and
+// direction (degrees).
+struct ChangeFocusCmd { double distance = 0.0; double direction = 0.0; };
 
 struct PlayerCommands {
   BodyCmd body;
@@ -36,6 +39,7 @@ struct PlayerCommands {
   std::optional<std::string> say;
   std::optional<PointToCmd> point_to;
   std::optional<AttentionCmd> attention_to;
+  std::optional<ChangeFocusCmd> change_focus;
 };
 
 }  // namespace ss2d

@@ -17,6 +17,7 @@ set(SS2D_BEHAVIOR_SRCS
   skills/tackle_decision.cc
   skills/view_control.cc
   skills/say_policy.cc
+  skills/focus_policy.cc
   team/dynamic_formation.cc
   team/rule_based_planner.cc
   team/on_ball_executor.cc

@@ -332,6 +332,7 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
 
   view_.Apply(ctx, look, &cmds);
   cmds.say = DecideSay(ctx, kick, config_.say);
+  cmds.change_focus = DecideFocus(ctx, cmds, view_.ChooseWidth(ctx), config_.focus);
   // Only this decision's search (last_action_ may be from an earlier one).
   if (stats != nullptr) *stats = search_stats_;
   return cmds;

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "service/behavior/skills/dribble_executor.h"
+#include "service/behavior/skills/focus_policy.h"
 #include "service/behavior/skills/go_to_point.h"
 #include "service/behavior/skills/hold_ball.h"
 #include "service/behavior/skills/kick_executor.h"
@@ -41,6 +42,8 @@ struct StrategyConfig {
   TackleOptions tackle;
   ViewOptions view;
   SayOptions say;
+  // v18 focus point on the ball (skills/focus_policy.h).
+  FocusOptions focus;
   GoalieOptions goalie;
   SetPlayOptions set_play;
   SupportOptions support;

@@ -8,6 +8,15 @@
 namespace ss2d {
 namespace {
 
+InterceptResult Reached(int cycles, int turns, int dashes, const Vector2D& ball_pos) {
+  InterceptResult r;
+  r.cycles = cycles;
+  r.turn_cycles = turns;
+  r.dash_cycles = dashes;
+  r.ball_pos = ball_pos;
+  return r;
+}
+
 int MinCycles(const std::vector<InterceptResult>& v) {
   int best = InterceptResult::kNever;
   for (const InterceptResult& r : v) best = std::min(best, r.cycles);
@@ -43,6 +52,11 @@ InterceptEstimator::InterceptEstimator(const MatchParams& params, const Options&
     tt.type = t;
     tt.forward = DashTable(t, t.effort_max, 1.0);
     tt.back = DashTable(t, t.effort_max, back_rate);
+    if (options_.allow_angled_dash) {
+      for (double a = kAngledStep; a <= options_.side_dash_max_angle + 1e-9; a += kAngledStep) {
+        tt.angled.push_back(DashTable(t, t.effort_max, probe.DashDirRate(a)));
+      }
+    }
     tt.kickable = t.player_size + sp_.ball_size + t.kickable_margin;
     tt.catchable = ReliableCatchDistance(sp_, t);
     types_.push_back(std::move(tt));
@@ -103,11 +117,25 @@ InterceptResult InterceptEstimator::Estimate(const InterceptPlayer& player,
   auto max_turn = [&](double speed) {
     return sp_.max_moment / (1.0 + tt.type.inertia_moment * speed);
   };
+  // The reach shape around the player in its body frame (x ahead, y
+  // sideways): the largest x offset of the ball at lateral offset |y|
+  // (negative: out of reach), and the largest |y|. Control: a circle of
+  // radius r. Tackle: (x/L)^e + (y/W)^e <= 1 - p with the ball ahead.
+  const double tackle_p = options_.tackle_probability;
+  const double tackle_e = sp_.tackle_exponent;
+  const double tackle_budget = 1.0 - tackle_p;
+  const double tackle_w = sp_.tackle_width * std::pow(std::max(0.0, tackle_budget), 1.0 / tackle_e);
+  auto tackle_x = [&](double y) {
+    const double rest = tackle_budget - std::pow(std::fabs(y) / sp_.tackle_width, tackle_e);
+    return rest <= 0.0 ? -1.0 : sp_.tackle_dist * std::pow(rest, 1.0 / tackle_e);
+  };
   // Tries k turns then dashes along (body or body + 180): `diff` is the
   // angle to turn to face the target, `table` the dash distances.
-  auto try_dir = [&](double diff, double dist, double r, const std::vector<double>& table,
-                     int avail, int max_dash, int& turns, int& dashes) {
-    const double tol = r >= dist ? 180.0 : RadToDeg(std::asin(r / dist));
+  double margin = 0.0;
+  auto try_dir = [&](double diff, double dist, double y_max, auto x_reach,
+                     const std::vector<double>& table, int avail, int max_dash, int& turns,
+                     int& dashes) {
+    const double tol = y_max >= dist ? 180.0 : RadToDeg(std::asin(y_max / dist));
     int k = 0;
     double turned = 0.0;
     double s = speed0;
@@ -122,13 +150,16 @@ InterceptResult InterceptEstimator::Estimate(const InterceptPlayer& player,
       const double rest = DegToRad(std::max(0.0, diff - turned));
       const double x = dist * std::cos(rest);
       const double y = dist * std::sin(rest);
-      const double need = x - std::sqrt(std::max(0.0, r * r - y * y));
+      const double reach = x_reach(y);
+      if (reach < 0.0) continue;
+      const double need = x - reach;
       const int m_avail = std::min(avail - k - extra, max_dash);
       if (table[static_cast<size_t>(m_avail)] >= need) {
         int m = 0;
         while (table[static_cast<size_t>(m)] < need) ++m;
         turns = k + extra;
         dashes = m;
+        margin = table[static_cast<size_t>(m_avail)] - need;
         return true;
       }
     }
@@ -152,19 +183,62 @@ InterceptResult InterceptEstimator::Estimate(const InterceptPlayer& player,
     if (dist <= r) {
       res.cycles = n;
       res.ball_pos = bpos;
+      res.margin = r - dist;
       return res;
     }
     const int avail = n - std::max(0, player.frozen);
-    if (avail <= 0 || dist - r > forward[static_cast<size_t>(avail)]) continue;
-    const double diff = std::fabs(AngleDiff(rel.Angle(), player.body.body));
-    int turns = 0, dashes = 0;
-    if (try_dir(diff, dist, r, forward, avail, avail, turns, dashes)) {
-      res = {n, turns, dashes, false, bpos};
+    const bool tackling = tackle_p > 0.0 && tackle_budget > 0.0;
+    if (tackling && avail >= 0 &&
+        TackleSuccessProbability(sp_, ipos, player.body.body, bpos) >= tackle_p) {
+      res = InterceptResult{};
+      res.cycles = n;
+      res.ball_pos = bpos;
+      res.by_tackle = true;
+      res.margin = std::max(0.0, tackle_x(0.0) - dist);
       return res;
     }
-    if (options_.allow_back_dash &&
-        try_dir(180.0 - diff, dist, r, back, avail, options_.max_back_dash_cycles, turns, dashes)) {
-      res = {n, turns, dashes, true, bpos};
+    const double reach_max = tackling ? std::max(r, sp_.tackle_dist) : r;
+    if (avail <= 0 || dist - reach_max > forward[static_cast<size_t>(avail)]) continue;
+    const double signed_diff = AngleDiff(rel.Angle(), player.body.body);
+    const double diff = std::fabs(signed_diff);
+    const auto circle = [r](double y) {
+      return std::fabs(y) > r ? -1.0 : std::sqrt(r * r - y * y);
+    };
+    int turns = 0, dashes = 0;
+    if (try_dir(diff, dist, r, circle, forward, avail, avail, turns, dashes)) {
+      res = Reached(n, turns, dashes, bpos);
+      res.margin = margin;
+      return res;
+    }
+    if (!tt.angled.empty() && diff > 0.5 && diff <= options_.side_dash_max_angle) {
+      // An angled dash straight at the ball without turning; the table of
+      // the next larger angle step (a lower rate) keeps it a lower bound.
+      const size_t i = std::min(tt.angled.size() - 1,
+                                static_cast<size_t>(std::ceil(diff / kAngledStep - 1e-9)) - 1);
+      const std::vector<double>& table = tt.angled[i];
+      if (table[static_cast<size_t>(avail)] >= dist - r) {
+        int m = 0;
+        while (table[static_cast<size_t>(m)] < dist - r) ++m;
+        res = InterceptResult{};
+        res.cycles = n;
+        res.dash_cycles = m;
+        res.ball_pos = bpos;
+        res.dash_dir = signed_diff;
+        res.margin = table[static_cast<size_t>(avail)] - (dist - r);
+        return res;
+      }
+    }
+    if (tackling && try_dir(diff, dist, tackle_w, tackle_x, forward, avail, avail, turns, dashes)) {
+      res = Reached(n, turns, dashes, bpos);
+      res.by_tackle = true;
+      res.margin = margin;
+      return res;
+    }
+    if (options_.allow_back_dash && try_dir(180.0 - diff, dist, r, circle, back, avail,
+                                            options_.max_back_dash_cycles, turns, dashes)) {
+      res = Reached(n, turns, dashes, bpos);
+      res.back_dash = true;
+      res.margin = margin;
       return res;
     }
   }

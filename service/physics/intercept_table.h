@@ -40,6 +40,16 @@ struct InterceptResult {
   bool back_dash = false;
   // The ball position at `cycles`.
   Vector2D ball_pos;
+  // Reached by a tackle (Options::tackle_probability), not by control.
+  bool by_tackle = false;
+  // Dash direction relative to the body for an angled dash without turn
+  // (Options::allow_angled_dash); 0 otherwise.
+  double dash_dir = 0.0;
+  // How far (m) the player could still go beyond what reaching needs at
+  // `cycles` (the dash distance to spare, or the reach radius minus the
+  // distance when no dash is needed): of two players equally fast, the
+  // one with more margin gets there earlier within the cycle.
+  double margin = 0.0;
 
   bool reachable() const { return cycles < kNever; }
 };
@@ -99,6 +109,16 @@ class InterceptEstimator {
     // Frozen cycles assumed for a player seen tackling (the rest of the
     // tackle is unknown; a tackle freezes for tackle_cycles = 10).
     int seen_tackling_frozen = 5;
+    // > 0: the ball also counts as reached when a tackle would get it with
+    // at least this probability (ball ahead of the body, within
+    // tackle_dist * (1 - p)^(1/e)); the player faces the ball after its
+    // turns. 0 (default): control only (kickable / catchable).
+    double tackle_probability = 0.0;
+    // Also try dashing at an angle to the body (dash_angle_step multiples
+    // up to side_dash_max_angle, rate of the server's dash direction
+    // model) without turning first.
+    bool allow_angled_dash = false;
+    double side_dash_max_angle = 90.0;
   };
 
   explicit InterceptEstimator(const MatchParams& params);
@@ -117,9 +137,12 @@ class InterceptEstimator {
     // rest (forward, or dash dir 180) at effort_max.
     std::vector<double> forward;
     std::vector<double> back;
+    // angled[i]: dashes at kAngledStep * (i + 1) degrees off the body.
+    std::vector<std::vector<double>> angled;
     double kickable = 0.0;
     double catchable = 0.0;
   };
+  static constexpr double kAngledStep = 10.0;
   std::vector<double> DashTable(const PlayerType& type, double effort, double dir_rate) const;
   const TypeTables& Tables(int type_id) const;
   bool InOwnPenaltyArea(const Vector2D& p, bool ours) const;

@@ -110,6 +110,11 @@ brain::v1::PlayerCommands ToProto(const PlayerCommands& commands) {
       attention->set_unum(commands.attention_to->unum);
     }
   }
+  if (commands.change_focus) {
+    pb::ChangeFocus* focus = out.mutable_change_focus();
+    focus->set_distance(commands.change_focus->distance);
+    focus->set_direction(commands.change_focus->direction);
+  }
   return out;
 }
 
@@ -127,6 +132,10 @@ PlayerCommands FromProto(const brain::v1::PlayerCommands& commands) {
     out.attention_to =
         AttentionCmd{commands.attention_to().off(), commands.attention_to().our_team(),
                      commands.attention_to().unum()};
+  }
+  if (commands.has_change_focus()) {
+    out.change_focus =
+        ChangeFocusCmd{commands.change_focus().distance(), commands.change_focus().direction()};
   }
   return out;
 }

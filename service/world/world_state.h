@@ -63,6 +63,11 @@ struct SelfState {
   int tackle_expires = 0;
   int foul_charged = 0;
   bool localized = false;
+  // v18 focus point (sense_body focus_point): distance (m) and direction
+  // (degrees, relative to the face) of the point that distance
+  // observations are quantized against (rcssserver.md section 4).
+  double focus_dist = 0.0;
+  double focus_dir = 0.0;
 };
 
 struct WorldState {

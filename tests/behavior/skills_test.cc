@@ -7,6 +7,7 @@
 
 #include "service/behavior/skills/decision_context.h"
 #include "service/behavior/skills/dribble_executor.h"
+#include "service/behavior/skills/focus_policy.h"
 #include "service/behavior/skills/go_to_point.h"
 #include "service/behavior/skills/hold_ball.h"
 #include "service/behavior/skills/intercept_skill.h"
@@ -285,6 +286,49 @@ TEST_F(SkillsTest, SayTellsTheKickedBall) {
   w.teammates.push_back(Player(true, 8, {9.0, 0.0}));
   DecisionContext far(w, models_);
   EXPECT_FALSE(DecideSay(far, std::nullopt).has_value());
+}
+
+TEST_F(SkillsTest, FocusGoesToTheNextBallWithinTheLimits) {
+  // Ball 20 m ahead, 5 m to the left, rolling +x; self still, facing 0,
+  // neck 10, focus 3 m / -5 deg now; the neck turns by -10 this cycle.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {20.0, 5.0}, {1.0, 0.0});
+  w.self.neck = 10.0;
+  w.self.focus_dist = 3.0;
+  w.self.focus_dir = -5.0;
+  PlayerCommands cmds;
+  cmds.body = TurnCmd{0.0};
+  cmds.turn_neck = -10.0;
+  DecisionContext ctx(w, models_);
+  std::optional<ChangeFocusCmd> f = DecideFocus(ctx, cmds, ViewWidthCmd::kNormal);
+  ASSERT_TRUE(f.has_value());
+  const Vector2D next(21.0, 5.0);
+  EXPECT_NEAR(3.0 + f->distance, next.Length(), 1e-9);
+  EXPECT_NEAR(-5.0 + f->direction, next.Angle(), 1e-9);  // face 0 after the neck turn
+
+  // Farther than 40 m: the server's limit; to the side beyond the view
+  // cone: its edge (normal view, +-60 deg).
+  w.ball.pos = Vector2D(10.0, 60.0);
+  w.ball.vel = Vector2D();
+  DecisionContext side(w, models_);
+  f = DecideFocus(side, cmds, ViewWidthCmd::kNormal);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_NEAR(3.0 + f->distance, 40.0, 1e-9);
+  EXPECT_NEAR(-5.0 + f->direction, 60.0, 1e-9);
+
+  // Already there: nothing to send; not localized or disabled: nothing.
+  w.self.focus_dist = 40.0;
+  w.self.focus_dir = 60.0;
+  DecisionContext there(w, models_);
+  EXPECT_FALSE(DecideFocus(there, cmds, ViewWidthCmd::kNormal).has_value());
+  w.self.focus_dist = 0.0;
+  w.self.localized = false;
+  DecisionContext lost(w, models_);
+  EXPECT_FALSE(DecideFocus(lost, cmds, ViewWidthCmd::kNormal).has_value());
+  w.self.localized = true;
+  FocusOptions off;
+  off.enabled = false;
+  DecisionContext disabled(w, models_);
+  EXPECT_FALSE(DecideFocus(disabled, cmds, ViewWidthCmd::kNormal, off).has_value());
 }
 
 }  // namespace

@@ -12,3 +12,10 @@ ss2d_test(physics_test
     replay_test.cc
   DEPS ss2d_physics
   LABELS physics)
+
+# Replay of 120 cycles of one of our own full matches (.rcg shows + the
+# .rcl's body commands, tests/data/rcg) against the models, all 22 players.
+ss2d_test(physics_match_replay_test
+  SRCS match_replay_test.cc
+  DEPS ss2d_physics ss2d_rcg ss2d_intercept_eval
+  LABELS physics)

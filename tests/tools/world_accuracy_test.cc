@@ -149,6 +149,22 @@ TEST(AccumulatorTest, AlignsTraceCycleWithShowAndSkipsStoppages) {
   EXPECT_EQ(r.identity.tracked, 2u);
   EXPECT_EQ(r.identity.right, 2u);
   EXPECT_NE(ReportJson(r).find("\"lines_scored\":2"), std::string::npos);
+  // The seen ball is 10 m from the true self: band 10-20. Relative to self
+  // the estimate is (10.3, 0.4) against the true (10, 0).
+  EXPECT_EQ(r.ball_seen_by_dist[2].n, 1u);
+  EXPECT_EQ(r.ball_seen_by_dist[1].n + r.ball_seen_by_dist[3].n, 0u);
+  EXPECT_NEAR(r.ball_seen_rel.max, std::hypot(0.3, 0.4), 1e-9);
+}
+
+TEST(DistBandTest, Boundaries) {
+  EXPECT_EQ(DistBand(0.0), 0);
+  EXPECT_EQ(DistBand(4.99), 0);
+  EXPECT_EQ(DistBand(5.0), 1);
+  EXPECT_EQ(DistBand(19.9), 2);
+  EXPECT_EQ(DistBand(39.9), 4);
+  EXPECT_EQ(DistBand(40.0), 5);
+  EXPECT_EQ(DistBand(500.0), 5);
+  EXPECT_STREQ(DistBandName(5), ">=40");
 }
 
 }  // namespace

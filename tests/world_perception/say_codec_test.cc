@@ -9,14 +9,15 @@ namespace {
 
 TEST(SayCodecTest, BallRoundTripWithinHalfAStep) {
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> ux(-57.5, 57.5), uy(-39, 39), uv(-3, 3);
+  std::uniform_real_distribution<double> ux(-57.5, 57.5), uy(-39, 39), uv(-3, 3), ud(0, 63.5);
   for (int i = 0; i < 20000; ++i) {
     SayMessage m;
     m.ball_pos = {ux(rng), uy(rng)};
     m.ball_vel = {uv(rng), uv(rng)};
+    m.sender_dist = ud(rng);
     const std::string s = EncodeSay(m);
     ASSERT_TRUE(IsValidSayText(s)) << s;
-    ASSERT_EQ(s.size(), 8u);
+    ASSERT_EQ(s.size(), 9u);
     absl::StatusOr<SayMessage> d = DecodeSay(s);
     ASSERT_TRUE(d.ok()) << s;
     EXPECT_EQ(d->kind, SayMessage::Kind::kBall);
@@ -24,6 +25,7 @@ TEST(SayCodecTest, BallRoundTripWithinHalfAStep) {
     EXPECT_LE(std::fabs(d->ball_pos.y - m.ball_pos.y), kSayBallPosStep / 2 + 1e-9);
     EXPECT_LE(std::fabs(d->ball_vel.x - m.ball_vel.x), kSayBallVelStep / 2 + 1e-9);
     EXPECT_LE(std::fabs(d->ball_vel.y - m.ball_vel.y), kSayBallVelStep / 2 + 1e-9);
+    EXPECT_LE(std::fabs(d->sender_dist - m.sender_dist), kSaySenderDistStep / 2 + 1e-9);
   }
 }
 
@@ -58,18 +60,20 @@ TEST(SayCodecTest, ExtremesAndClamping) {
   SayMessage m;
   m.ball_pos = {100, -100};
   m.ball_vel = {-9, 9};
+  m.sender_dist = 500.0;
   absl::StatusOr<SayMessage> d = DecodeSay(EncodeSay(m));
   ASSERT_TRUE(d.ok());
   EXPECT_DOUBLE_EQ(d->ball_pos.x, 57.5);
   EXPECT_DOUBLE_EQ(d->ball_pos.y, -39.0);
   EXPECT_NEAR(d->ball_vel.x, -3.0, 1e-9);
   EXPECT_NEAR(d->ball_vel.y, 3.0, 1e-9);
+  EXPECT_DOUBLE_EQ(d->sender_dist, 63.5);
 }
 
 TEST(SayCodecTest, RejectsForeignMessages) {
   EXPECT_FALSE(DecodeSay("").ok());
   EXPECT_FALSE(DecodeSay("hello").ok());
-  EXPECT_FALSE(DecodeSay("b123456").ok());     // too short
+  EXPECT_FALSE(DecodeSay("b1234567").ok());    // too short (the old 8-char form)
   EXPECT_FALSE(DecodeSay("b123 4567").ok());   // bad digit
   EXPECT_FALSE(DecodeSay("b_________").ok());  // wrong length
   EXPECT_FALSE(DecodeSay("b________").ok());   // out of range

@@ -25,6 +25,14 @@ inline double Quantize(double v, double q) { return std::rint(v / q) * q; }
 inline double QuantDist(double d, double q) {
   return Quantize(std::exp(Quantize(std::log(d + kEps), q)), 0.1);
 }
+// With a v18 focus point at distance f from the object:
+// Quantize(max(0, d - ((f - Q(f)) + (d - Q(d))) / 2), 0.1), Q(x) =
+// exp(Quantize(ln(x + EPS), q)).
+inline double QuantDistFocus(double d, double f, double q) {
+  const double qd = std::exp(Quantize(std::log(d + kEps), q));
+  const double qf = std::exp(Quantize(std::log(f + kEps), q));
+  return Quantize(std::max(0.0, d - ((f - qf) + (d - qd)) / 2.0), 0.1);
+}
 inline double RoundDeg(double deg) { return std::rint(deg); }
 
 struct Pose {
@@ -78,8 +86,10 @@ class SeeSynth {
     return see;
   }
 
-  // Adds the ball if visible (in the cone, or within 3 m as "(B)").
-  bool AddBall(const Pose& p, const Mover& ball, brain::v1::See* see) const {
+  // Adds the ball if visible (in the cone, or within 3 m as "(B)"); its
+  // distance quantized against `focus` (global) when given.
+  bool AddBall(const Pose& p, const Mover& ball, brain::v1::See* see,
+               const Vector2D* focus = nullptr) const {
     const Vector2D rel = ball.pos - p.pos;
     const double d = rel.Length();
     const double dir = AngleDiff(rel.Angle(), p.face());
@@ -88,7 +98,8 @@ class SeeSynth {
     auto* b = see->mutable_ball();
     see->set_ball_seen(true);
     b->set_in_view(in_view);
-    const double nd = QuantDist(d, 0.1);
+    const double nd =
+        focus != nullptr ? QuantDistFocus(d, ball.pos.Dist(*focus), 0.1) : QuantDist(d, 0.1);
     b->set_distance(nd);
     b->set_direction(RoundDeg(dir));
     if (in_view) {

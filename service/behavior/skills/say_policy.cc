@@ -27,6 +27,7 @@ std::optional<std::string> DecideSay(const DecisionContext& ctx,
     if (t.pos_count <= 2 && t.pos.Dist(w.ball.pos) < mine) return std::nullopt;
   }
   msg.ball_vel = w.ball.vel;
+  msg.sender_dist = mine;
   return EncodeSay(msg);
 }
 

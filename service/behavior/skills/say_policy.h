@@ -3,8 +3,10 @@
 // When self kicks, it says the ball with its velocity right after the kick
 // (a pass message with receiver and target for passes); otherwise, when it
 // sees the ball well (seen this cycle, within max_ball_dist) and no
-// teammate it knows is nearer the ball, it says the ball state. Listeners
-// (PerceptionWorldModel) advance a heard state by one step. Messages come
+// teammate it knows is nearer the ball, it says the ball state and its own
+// distance to the ball (how good the estimate is). Listeners
+// (PerceptionWorldModel) advance a heard state by one step and intersect
+// it with their own see (BallTracker::OnHeard). Messages come
 // from the perception say codec (EncodeSay). Pure function; thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_SKILLS_SAY_POLICY_H_
 #define SS2D_SERVICE_BEHAVIOR_SKILLS_SAY_POLICY_H_

@@ -25,6 +25,7 @@ void BallTracker::Predict(const ServerParam& sp, bool moving) {
   if (state_.pos_count < 1000) ++state_.pos_count;
   if (state_.vel_count < 1000) ++state_.vel_count;
   if (last_seen_age_ < 1000) ++last_seen_age_;
+  heard_valid_ = false;
 }
 
 void BallTracker::QuantDistInterval(double reported, double step, double* lo, double* hi) {
@@ -38,8 +39,17 @@ void BallTracker::QuantDistInterval(double reported, double step, double* lo, do
   *hi = std::exp((k_max + 0.5) * step);
 }
 
+double BallTracker::ObservedDist(double d, double f, double step) {
+  // rcssserver visualsenderplayer.cpp QuantizeObservation::calcDistImpl.
+  constexpr double kEps = 1.0e-10;
+  const double qd = std::exp(std::rint(std::log(d + kEps) / step) * step);
+  const double qf = std::exp(std::rint(std::log(f + kEps) / step) * step);
+  return std::max(0.0, d - ((f - qf) + (d - qd)) / 2.0);
+}
+
 void BallTracker::OnSee(const brain::v1::SeenBall& ball, const Vector2D& self_pos, double face,
-                        const Vector2D& self_vel, const ServerParam& sp) {
+                        const Vector2D& self_vel, const ServerParam& sp,
+                        const std::optional<Vector2D>& focus_point) {
   const double abs_dir = face + ball.direction();
   const Vector2D pos = self_pos + Vector2D::Polar(ball.distance(), abs_dir);
   const bool had_estimate = state_.pos_count < 1000;
@@ -69,19 +79,46 @@ void BallTracker::OnSee(const brain::v1::SeenBall& ball, const Vector2D& self_po
   }
   state_.pos = pos;
   if (options_.range_filter)
-    Narrow(ball, self_pos, abs_dir, self_vel, had_estimate && !contradicts);
+    Narrow(ball, self_pos, abs_dir, self_vel, focus_point.value_or(self_pos),
+           had_estimate && !contradicts);
   state_.pos_count = 0;
   last_seen_pos_ = state_.pos;
   last_seen_age_ = 0;
 }
 
 void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_pos, double abs_dir,
-                         const Vector2D& self_vel, bool keep) {
+                         const Vector2D& self_vel, const Vector2D& focus, bool keep) {
   const bool has_vel = ball.has_dist_change() && ball.has_dir_change() && ball.distance() > 0.05;
+  const double step = options_.dist_quant_step;
+  const double reported = ball.distance();
+  // A focus point away from the observer: the set is tested per hypothesis
+  // with ObservedDist; [lo, hi] is a superset of the distances (|x - Q(x)|
+  // <= (e^(step/2) - 1) x for d and f) for re-seeding and DistChg.
+  const bool focused = focus.Dist(self_pos) > 1e-3;
   double lo = 0.0, hi = 0.0;
-  QuantDistInterval(ball.distance(), options_.dist_quant_step, &lo, &hi);
+  if (focused) {
+    const double r = std::exp(step / 2.0) - 1.0;
+    const Vector2D raw = self_pos + Vector2D::Polar(reported, abs_dir);
+    const double f_max = raw.Dist(focus) + (r + 0.05) * reported + 1.0;
+    lo = std::max(0.0, (reported - 0.05 - r * f_max / 2.0) / (1.0 + r / 2.0));
+    hi = (reported + 0.05 + r * f_max / 2.0) / (1.0 - r / 2.0);
+  } else {
+    QuantDistInterval(reported, step, &lo, &hi);
+  }
   lo *= 1.0 - options_.dist_slack;
   hi *= 1.0 + options_.dist_slack;
+  auto dist_consistent = [&](const Vector2D& pos, double d) {
+    if (d < lo || d > hi) return false;
+    if (!focused) return true;
+    const double f = pos.Dist(focus);
+    constexpr double kHalfRound = 0.05 + 1e-6;
+    if (std::fabs(ObservedDist(d, f, step) - reported) <= kHalfRound) return true;
+    // Our own pose error: the true distance may be a little off ours.
+    return std::fabs(ObservedDist(d * (1.0 - options_.dist_slack), f, step) - reported) <=
+               kHalfRound ||
+           std::fabs(ObservedDist(d * (1.0 + options_.dist_slack), f, step) - reported) <=
+               kHalfRound;
+  };
   const double dir_tol = 0.5 + options_.dir_slack;
   const Vector2D e = Vector2D::Polar(1.0, abs_dir);
   const Vector2D e_perp(-e.y, e.x);
@@ -101,7 +138,7 @@ void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_p
   auto consistent = [&](const Sample& s) {
     const Vector2D rel = s.pos - self_pos;
     const double d = rel.Length();
-    if (d < lo || d > hi) return false;
+    if (!dist_consistent(s.pos, d)) return false;
     if (std::fabs(AngleDiff(rel.Angle(), abs_dir)) > dir_tol) return false;
     if (!has_vel) return true;
     const Vector2D v = s.vel - self_vel;
@@ -117,14 +154,52 @@ void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_p
     }
   }
   const size_t n = static_cast<size_t>(std::max(1, options_.samples));
+  const size_t min_alive = static_cast<size_t>(std::max(1, options_.min_survivors));
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  if (alive.size() < static_cast<size_t>(std::max(1, options_.min_survivors))) {
+  last_see_used_heard_ = false;
+  if (heard_valid_) {
+    // The heard disk: keep the hypotheses inside it, or sample the disk's
+    // part of the see's set; neither: the report is stale, ignore it.
+    std::vector<Sample> inside;
+    for (const Sample& s : alive) {
+      if (s.pos.Dist(heard_pos_) <= heard_radius_) inside.push_back(s);
+    }
+    if (inside.size() < min_alive) {
+      inside.clear();
+      for (int tries = 0; tries < 20 * static_cast<int>(n) && inside.size() < n; ++tries) {
+        Sample s;
+        const double rr = heard_radius_ * std::sqrt(u01(rng_));
+        s.pos = heard_pos_ + Vector2D::Polar(rr, 360.0 * u01(rng_));
+        if (has_vel) {
+          s.vel = self_vel + e * (vr_lo + (vr_hi - vr_lo) * u01(rng_)) +
+                  e_perp * (vt_lo + (vt_hi - vt_lo) * u01(rng_));
+        } else {
+          s.vel = heard_vel_ + Vector2D(options_.vel_jitter * (2.0 * u01(rng_) - 1.0),
+                                        options_.vel_jitter * (2.0 * u01(rng_) - 1.0));
+        }
+        if (consistent(s)) inside.push_back(s);
+      }
+    }
+    if (inside.size() >= min_alive) {
+      alive = std::move(inside);
+      last_see_used_heard_ = true;
+    }
+  }
+  if (alive.size() < min_alive) {
     // Re-seed uniformly over the see's set; the estimate stays raw.
     samples_.clear();
+    // With a focus point only part of [lo, hi] fits: rejection-sample it,
+    // uniform over [lo, hi] if (unexpectedly) nothing fits.
+    const int max_tries = focused ? 30 * static_cast<int>(n) : 0;
+    int tries = 0;
     while (samples_.size() < n) {
       Sample s;
       const double d = lo + (hi - lo) * u01(rng_);
       s.pos = self_pos + Vector2D::Polar(d, abs_dir + dir_tol * (2.0 * u01(rng_) - 1.0));
+      if (tries < max_tries) {
+        ++tries;
+        if (!dist_consistent(s.pos, d)) continue;
+      }
       if (has_vel) {
         const double vr = vr_lo + (vr_hi - vr_lo) * u01(rng_);
         const double vt = vt_lo + (vt_hi - vt_lo) * u01(rng_);
@@ -157,15 +232,22 @@ void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_p
   state_.vel = mv / static_cast<double>(alive.size());
 }
 
-void BallTracker::OnHeard(const Vector2D& pos, const Vector2D& vel, int age,
-                          const ServerParam& sp) {
+void BallTracker::OnHeard(const Vector2D& pos, const Vector2D& vel, int age, const ServerParam& sp,
+                          double sender_dist) {
   const int count = std::max(options_.heard_count, age);
-  if (state_.pos_count <= count) return;  // ours is at least as fresh
   Vector2D p = pos, v = vel;
   for (int i = 0; i < age; ++i) {
     p += v;
     v *= sp.ball_decay;
   }
+  if (options_.heard_fusion && sender_dist >= 0.0) {
+    heard_valid_ = true;
+    heard_pos_ = p;
+    heard_vel_ = v;
+    heard_radius_ = options_.heard_radius_base + options_.heard_radius_per_m * sender_dist +
+                    options_.heard_radius_per_speed * vel.Length() * std::max(1, age);
+  }
+  if (state_.pos_count <= count) return;  // ours is at least as fresh
   state_.pos = p;
   state_.vel = v;
   samples_.clear();  // re-seeded by our next see

@@ -11,7 +11,15 @@
 // positions.
 //
 // Prediction per step: pos += vel, vel *= ball_decay; pos_count/vel_count
-// grow. Heard ball info is taken only when it is fresher than ours.
+// grow. Heard ball info replaces ours only when it is fresher. A heard
+// report that carries the sender's distance to the ball is also a
+// constraint for this cycle's see: the ball is within
+//   heard_radius_base + heard_radius_per_m * sender_dist
+//   + heard_radius_per_speed * |vel| * age
+// of the report moved forward by `age` steps; the filter keeps the
+// hypotheses inside both the see's set and that disk (or re-seeds the
+// intersection), and ignores the report when they do not meet (the ball
+// was kicked after the report).
 //
 // Range-narrowing (set-membership) filter: a see does not give a point but
 // a set of true states: distances that quantize to the reported one
@@ -26,10 +34,19 @@
 // collided), a referee move (jump logic) or no earlier estimate: the set is
 // re-seeded uniformly from the new see, and the raw sighting is used.
 //
+// v18 focus point F (change_focus): the server reports
+//   Quantize(max(0, d - ((f - Q(f)) + (d - Q(d))) / 2), 0.1),
+// Q(x) = exp(Quantize(ln(x + EPS), step)), d = |ball - self|, f = |ball - F|
+// (rcssserver.md section 4). With F = self (focus distance 0) this is the
+// classic Quantize(Q(d), 0.1). Each hypothesis is tested against this
+// formula with its own d and f, so a focus point on the ball (f small)
+// halves the distance error of every see and the set narrows further.
+//
 // Thread-safety: none; one instance per player session.
 #ifndef SS2D_SERVICE_WORLD_PERCEPTION_BALL_TRACKER_H_
 #define SS2D_SERVICE_WORLD_PERCEPTION_BALL_TRACKER_H_
 
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -65,6 +82,11 @@ class BallTracker {
     // Velocity spread (m/cycle, per axis) of a re-seeded set without
     // DistChg / DirChg, around the tracker's velocity.
     double vel_spread = 0.3;
+    // The heard report's disk (see above); heard_fusion off: not used.
+    bool heard_fusion = true;
+    double heard_radius_base = 0.15;
+    double heard_radius_per_m = 0.05;
+    double heard_radius_per_speed = 0.15;
   };
 
   // The interval [lo, hi] of true distances that the server reports as
@@ -83,12 +105,26 @@ class BallTracker {
   // kick-off, when the server stops everything.
   void Predict(const ServerParam& sp, bool moving);
 
-  // `self_pos`, `face`, `self_vel` in our frame, for the see's time.
+  // `self_pos`, `face`, `self_vel` in our frame, for the see's time;
+  // `focus_point` (our frame) is the v18 focus point of that see, nullopt
+  // for the observer itself.
   void OnSee(const brain::v1::SeenBall& ball, const Vector2D& self_pos, double face,
-             const Vector2D& self_vel, const ServerParam& sp);
+             const Vector2D& self_vel, const ServerParam& sp,
+             const std::optional<Vector2D>& focus_point = std::nullopt);
 
-  // A teammate's report (our frame) of the ball `age` steps ago.
-  void OnHeard(const Vector2D& pos, const Vector2D& vel, int age, const ServerParam& sp);
+  // The distance the server reports for true distance `d` and focus
+  // distance `f` (before the final 0.1 rounding), with log step `step`.
+  static double ObservedDist(double d, double f, double step);
+
+  // A teammate's report (our frame) of the ball `age` steps ago;
+  // `sender_dist` is the sender's distance to the ball (< 0: unknown, no
+  // constraint for the next see).
+  void OnHeard(const Vector2D& pos, const Vector2D& vel, int age, const ServerParam& sp,
+               double sender_dist = -1.0);
+
+  // Whether this cycle's see was narrowed by a heard report (for tests and
+  // diagnosis).
+  bool last_see_used_heard() const { return last_see_used_heard_; }
 
   // Referee restarts put the ball at rest.
   void SetStopped() {
@@ -109,7 +145,7 @@ class BallTracker {
   // the earlier set cannot hold the ball any more (referee move, no
   // estimate).
   void Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_pos, double abs_dir,
-              const Vector2D& self_vel, bool keep);
+              const Vector2D& self_vel, const Vector2D& focus, bool keep);
 
   Options options_;
   std::vector<Sample> samples_;
@@ -117,6 +153,12 @@ class BallTracker {
   BallState state_;
   Vector2D last_seen_pos_;
   int last_seen_age_ = 1000;
+  // The heard disk for the current cycle (cleared by Predict).
+  bool heard_valid_ = false;
+  Vector2D heard_pos_;
+  Vector2D heard_vel_;
+  double heard_radius_ = 0.0;
+  bool last_see_used_heard_ = false;
 };
 
 }  // namespace ss2d

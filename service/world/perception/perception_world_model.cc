@@ -171,7 +171,10 @@ void PerceptionWorldModel::OnSee(const brain::v1::See& see) {
   const SelfState& me = self_.state();
   if (!me.localized) return;  // nothing to anchor relative observations to
   const double face = self_.face();
-  if (see.ball_seen()) ball_.OnSee(see.ball(), me.pos, face, me.vel, params_.server);
+  // The v18 focus point of this see (sense_body focus_point, relative to
+  // the face); at the observer when the focus distance is 0.
+  const Vector2D focus = me.pos + Vector2D::Polar(me.focus_dist, face + me.focus_dir);
+  if (see.ball_seen()) ball_.OnSee(see.ball(), me.pos, face, me.vel, params_.server, focus);
   players_.OnSee(see, me.pos, face, me.vel, view_angle_, params_.server);
 }
 
@@ -195,7 +198,7 @@ void PerceptionWorldModel::OnHear(const brain::v1::Hear& hear) {
   if (hear.has_teammate()) {
     absl::StatusOr<SayMessage> m = DecodeSay(hear.teammate().message());
     // Said at the previous cycle's decision, heard now: one step old.
-    if (m.ok()) ball_.OnHeard(m->ball_pos, m->ball_vel, 1, params_.server);
+    if (m.ok()) ball_.OnHeard(m->ball_pos, m->ball_vel, 1, params_.server, m->sender_dist);
   }
 }
 

@@ -20,6 +20,9 @@ constexpr std::string_view kAllowed =
 constexpr double kMaxX = 57.5;  // outer flags: pitch half length + margin
 constexpr double kMaxY = 39.0;
 constexpr double kMaxV = 3.0;  // ball_speed_max
+constexpr double kMaxSenderDist = 63.5;
+constexpr uint64_t kSenderDistLevels = 128;
+static_assert(static_cast<uint64_t>(kMaxSenderDist / kSaySenderDistStep) + 1 == kSenderDistLevels);
 
 // Number of steps of `step` over [-max, max] (inclusive).
 constexpr uint64_t Levels(double max, double step) {
@@ -68,7 +71,7 @@ bool ParseDigits(std::string_view s, uint64_t* value) {
   return true;
 }
 
-constexpr int kBallDigits = 7;
+constexpr int kBallDigits = 8;
 constexpr int kPassDigits = 9;
 
 }  // namespace
@@ -81,6 +84,10 @@ std::string EncodeSay(const SayMessage& msg) {
     p.Push(Quant(msg.ball_pos.y, kMaxY, kSayBallPosStep), Levels(kMaxY, kSayBallPosStep));
     p.Push(Quant(msg.ball_vel.x, kMaxV, kSayBallVelStep), Levels(kMaxV, kSayBallVelStep));
     p.Push(Quant(msg.ball_vel.y, kMaxV, kSayBallVelStep), Levels(kMaxV, kSayBallVelStep));
+    const double sd = std::clamp(msg.sender_dist, 0.0, kMaxSenderDist);
+    p.Push(std::min<uint64_t>(static_cast<uint64_t>(std::lround(sd / kSaySenderDistStep)),
+                              kSenderDistLevels - 1),
+           kSenderDistLevels);
     out.push_back('b');
     AppendDigits(p.value, kBallDigits, &out);
   } else {
@@ -109,6 +116,7 @@ absl::StatusOr<SayMessage> DecodeSay(std::string_view text) {
       return absl::InvalidArgumentError("say: bad digit");
     }
     m.kind = SayMessage::Kind::kBall;
+    m.sender_dist = static_cast<double>(u.Pop(kSenderDistLevels)) * kSaySenderDistStep;
     m.ball_vel.y = Dequant(u.Pop(Levels(kMaxV, kSayBallVelStep)), kMaxV, kSayBallVelStep);
     m.ball_vel.x = Dequant(u.Pop(Levels(kMaxV, kSayBallVelStep)), kMaxV, kSayBallVelStep);
     m.ball_pos.y = Dequant(u.Pop(Levels(kMaxY, kSayBallPosStep)), kMaxY, kSayBallPosStep);
@@ -122,6 +130,7 @@ absl::StatusOr<SayMessage> DecodeSay(std::string_view text) {
       return absl::InvalidArgumentError("say: bad digit");
     }
     m.kind = SayMessage::Kind::kPass;
+    m.sender_dist = 1.0;
     m.target.y = Dequant(u.Pop(Levels(kMaxY, kSayPassTargetStep)), kMaxY, kSayPassTargetStep);
     m.target.x = Dequant(u.Pop(Levels(kMaxX, kSayPassTargetStep)), kMaxX, kSayPassTargetStep);
     m.receiver = static_cast<int>(u.Pop(11)) + 1;

@@ -4,9 +4,11 @@
 // parentheses (safe quoted or not) as base-71 digits; the first character
 // names the message kind.
 //
-//   'b' + 7 digits  (8 chars): ball position (0.1 m steps over
-//                   [-57.5, 57.5] x [-39, 39]) and velocity (0.01 m/cycle
-//                   steps over [-3, 3]^2).
+//   'b' + 8 digits  (9 chars): ball position (0.1 m steps over
+//                   [-57.5, 57.5] x [-39, 39]), velocity (0.01 m/cycle
+//                   steps over [-3, 3]^2) and the sender's distance to the
+//                   ball (0.5 m steps over [0, 63.5]; how good its estimate
+//                   is).
 //   'p' + 9 digits (10 chars): ball position (0.2 m), velocity (0.02), a pass
 //                   receiver (unum 1..11) and target point (1 m steps).
 // Values are in OUR frame (sender and listeners share it). Out-of-range
@@ -29,12 +31,16 @@ inline constexpr double kSayBallVelStep = 0.01;
 inline constexpr double kSayPassBallPosStep = 0.2;
 inline constexpr double kSayPassBallVelStep = 0.02;
 inline constexpr double kSayPassTargetStep = 1.0;
+inline constexpr double kSaySenderDistStep = 0.5;
 
 struct SayMessage {
   enum class Kind { kBall, kPass };
   Kind kind = Kind::kBall;
   Vector2D ball_pos;
   Vector2D ball_vel;
+  // kBall only: the sender's distance to the ball (m); kPass: the kicker,
+  // who had the ball within its kickable area (decoded as 1 m).
+  double sender_dist = 0.0;
   // kPass only.
   int receiver = 0;
   Vector2D target;

@@ -36,6 +36,8 @@ void SelfModel::OnSenseBody(const brain::v1::SenseBody& sb, const PlayerType& ty
   pending_ = std::monostate{};
 
   state_.neck = sb.head_angle();
+  state_.focus_dist = sb.focus_point_distance();
+  state_.focus_dir = sb.focus_point_direction();
   state_.stamina = sb.stamina();
   state_.effort = sb.effort();
   state_.stamina_capacity = sb.stamina_capacity();
