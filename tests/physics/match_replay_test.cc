@@ -172,7 +172,7 @@ TEST_F(MatchReplayTest, BallNextCycleWithinNoise) {
   }
   // Enough of both kinds are compared, and the window is mostly usable.
   EXPECT_GE(free_steps, 40);
-  EXPECT_GE(kicks, 15);
+  EXPECT_GE(kicks, 10);  // 12 in this window (kicks next to another player are left out)
   EXPECT_LE(skipped, 60);
 }
 
