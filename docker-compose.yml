@@ -27,10 +27,13 @@ services:
     command:
       - --workers=${BRAIN_WORKERS:-0}
       - --decision_trace=/traces/${MATCH_ID:-match-1}.jsonl
+      - --strategy_dir=/etc/ss2d/strategies
     environment:
       SS2D_ADMIN_TOKEN: ${SS2D_ADMIN_TOKEN:-}
     volumes:
       - traces:/traces
+      # Edit a file in ./strategies and the brain reloads it (--strategy_poll).
+      - ./strategies:/etc/ss2d/strategies:ro
     ports:
       - "127.0.0.1:50051:50051"
       - "127.0.0.1:9464:9464"

@@ -5,7 +5,9 @@ set(SS2D_PROTOS
     ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/commands.proto
     ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/session.proto
     ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/admin.proto
-    ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/recording.proto)
+    ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/recording.proto
+    ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/strategy_params.proto
+    ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/strategy.proto)
 set(SS2D_GRPC_PROTOS
     ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/session.proto
     ${CMAKE_CURRENT_SOURCE_DIR}/ss2d/brain/v1/admin.proto)

@@ -2,7 +2,8 @@
 // health, reflection) on --listen until SIGINT or SIGTERM, then shuts down
 // gracefully (--shutdown_grace). Operations flags: --admin_token (or
 // SS2D_ADMIN_TOKEN), --tls_cert/--tls_key, --metrics_listen,
-// --decision_trace, --record_dir; see docs/OPERATIONS.md.
+// --decision_trace, --record_dir; strategies: --strategy_dir, --strategy_poll;
+// see docs/OPERATIONS.md.
 #include <pthread.h>
 
 #include <csignal>
@@ -48,6 +49,12 @@ ABSL_FLAG(std::string, metrics_listen, "",
 ABSL_FLAG(std::string, decision_trace, "",
           "if set, a file: one JSON line per decision (stages in us, nodes, depth); read it "
           "with tools/report/ss2d-report");
+ABSL_FLAG(std::string, strategy_dir, "",
+          "a directory of strategy files (*.textproto, proto/ss2d/brain/v1/strategy.proto), "
+          "loaded at start, on BrainAdmin.ReloadStrategies and when they change; empty: "
+          "compiled-in strategies only");
+ABSL_FLAG(absl::Duration, strategy_poll, absl::Seconds(2),
+          "how often --strategy_dir is checked for changed files; 0: only on ReloadStrategies");
 ABSL_FLAG(bool, health, true, "serve grpc.health.v1.Health");
 ABSL_FLAG(bool, reflection, true, "serve gRPC server reflection");
 ABSL_FLAG(absl::Duration, shutdown_grace, absl::Seconds(2),
@@ -81,6 +88,8 @@ int main(int argc, char** argv) {
   options.decision_trace_file = absl::GetFlag(FLAGS_decision_trace);
   options.enable_health = absl::GetFlag(FLAGS_health);
   options.enable_reflection = absl::GetFlag(FLAGS_reflection);
+  options.strategy_dir = absl::GetFlag(FLAGS_strategy_dir);
+  options.strategy_poll = absl::GetFlag(FLAGS_strategy_poll);
   if (options.admin.token.empty()) {
     std::fprintf(stderr, "ss2d-brain: no admin token: the BrainAdmin service is disabled\n");
   } else if (options.tls_cert_file.empty()) {

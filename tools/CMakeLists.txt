@@ -2,6 +2,7 @@
 #   rcg_reader       ss2d_rcg: .rcg (v6 text) shows, play modes, teams, params
 #   world_accuracy   ss2d-world-accuracy TRACE_DIR RCG: world-model error vs truth
 #   intercept_eval   ss2d-intercept-eval RCG: first-to-ball prediction vs truth
+#   admin            ss2d-admin: BrainAdmin command line, strategy-file checks
 ss2d_library(ss2d_rcg
   SRCS rcg_reader.cc
   DEPS absl::status absl::statusor absl::strings)
@@ -17,6 +18,9 @@ ss2d_executable(ss2d-world-accuracy
 ss2d_executable(ss2d-intercept-eval
   SRCS intercept_eval_main.cc
   DEPS ss2d_intercept_eval)
+
+# ss2d-admin: the BrainAdmin command line (tools/admin).
+add_subdirectory(admin)
 
 # ss2d-report: latency report over decision traces and proxy stats (Python).
 add_subdirectory(report)

@@ -33,6 +33,7 @@ spec:
             - --workers=0
             - --max_sessions=1024
             - --shutdown_grace=20s
+            - --strategy_dir=/etc/ss2d/strategies
           env:
             - name: SS2D_ADMIN_TOKEN
               valueFrom:

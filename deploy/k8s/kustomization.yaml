@@ -13,11 +13,16 @@ resources:
   - brain-service.yaml
   - brain-hpa.yaml
 configMapGenerator:
-  # Strategy files, mounted at /etc/ss2d/strategies. A placeholder until
-  # strategies are loaded from files (admin ReloadStrategies).
+  # Strategy files (copies of the top-level strategies/, which kustomize
+  # may not read from here), mounted at /etc/ss2d/strategies and loaded
+  # with --strategy_dir; the brain reloads them when they change. The
+  # deploy_k8s_structure test checks that the copies equal strategies/.
   - name: ss2d-strategies
     files:
-      - strategies/README.txt
+      - strategies/baseline.textproto
+      - strategies/chain.textproto
+      - strategies/rules.textproto
+      - strategies/rules_classic.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain

@@ -145,12 +145,157 @@ pb::ListSessionsResponse BuildSessionList(const SessionRegistry& registry) {
   return response;
 }
 
+namespace {
+
+bool SessionMatchesTeam(const Session& session, const std::string& match_id,
+                        const std::string& team) {
+  return session.key().team_name == team && (match_id == "*" || session.key().match_id == match_id);
+}
+
+std::shared_ptr<Session> FindSessionById(const SessionRegistry& registry, const std::string& id) {
+  for (std::shared_ptr<Session>& session : registry.Sessions()) {
+    if (session->id() == id) return std::move(session);
+  }
+  return nullptr;
+}
+
+void FillSessionStrategy(const Session& session, pb::SessionStrategy* out) {
+  out->set_session_id(session.id());
+  out->set_match_id(session.key().match_id);
+  out->set_team(session.key().team_name);
+  out->set_unum(session.key().unum);
+  out->set_strategy(session.strategy_name());
+  out->set_via(session.strategy_via());
+}
+
+std::vector<std::shared_ptr<Session>> SortedSessions(const SessionRegistry& registry) {
+  std::vector<std::shared_ptr<Session>> sessions = registry.Sessions();
+  std::sort(sessions.begin(), sessions.end(), [](const auto& a, const auto& b) {
+    return std::tie(a->key().match_id, a->key().team_name, a->key().unum) <
+           std::tie(b->key().match_id, b->key().team_name, b->key().unum);
+  });
+  return sessions;
+}
+
+}  // namespace
+
+pb::ListStrategiesResponse BuildStrategyList(const StrategyStore& store) {
+  pb::ListStrategiesResponse response;
+  for (const StrategyStore::DefinitionPtr& definition : store.List()) {
+    response.add_names(definition->name);
+    pb::StrategyInfo* info = response.add_strategies();
+    info->set_name(definition->name);
+    info->set_description(definition->description);
+    info->set_source(definition->source);
+    info->set_planner(definition->planner);
+    info->set_spec_text(definition->spec_text);
+  }
+  response.set_default_strategy(store.default_name());
+  for (const StrategyStore::Assignment& a : store.Assignments()) {
+    pb::StrategyAssignment* out = response.add_assignments();
+    out->set_match_id(a.match_id);
+    out->set_team(a.team);
+    out->set_session_id(a.session_id);
+    out->set_strategy(a.strategy);
+  }
+  return response;
+}
+
+absl::StatusOr<pb::GetActiveStrategyResponse> BuildActiveStrategy(
+    const pb::GetActiveStrategyRequest& request, const StrategyStore& store,
+    const SessionRegistry& registry) {
+  pb::GetActiveStrategyResponse response;
+  if (!request.session_id().empty()) {
+    std::shared_ptr<Session> session = FindSessionById(registry, request.session_id());
+    if (session == nullptr) {
+      return absl::NotFoundError(
+          absl::StrCat("no session '", request.session_id(), "' (see ListSessions)"));
+    }
+    response.set_strategy(session->strategy_name());
+    FillSessionStrategy(*session, response.add_sessions());
+    return response;
+  }
+  if (request.team().empty()) {
+    return absl::InvalidArgumentError(
+        "GetActiveStrategy needs a team (and match_id) or a session_id");
+  }
+  response.set_strategy(store.TeamAssignment(request.match_id(), request.team()));
+  for (const std::shared_ptr<Session>& session : SortedSessions(registry)) {
+    if (SessionMatchesTeam(*session, request.match_id(), request.team())) {
+      FillSessionStrategy(*session, response.add_sessions());
+    }
+  }
+  return response;
+}
+
+absl::StatusOr<pb::SetStrategyResponse> ApplySetStrategy(const pb::SetStrategyRequest& request,
+                                                         StrategyStore* store,
+                                                         const SessionRegistry& registry) {
+  pb::SetStrategyResponse response;
+  if (!request.session_id().empty()) {
+    if (FindSessionById(registry, request.session_id()) == nullptr) {
+      return absl::NotFoundError(
+          absl::StrCat("no session '", request.session_id(), "' (see ListSessions)"));
+    }
+    absl::StatusOr<std::string> previous =
+        store->AssignSession(request.session_id(), request.strategy());
+    if (!previous.ok()) return previous.status();
+    response.set_previous(*previous);
+    response.set_sessions_affected(1);
+    return response;
+  }
+  if (request.team().empty()) {
+    return absl::InvalidArgumentError("SetStrategy needs a team (and match_id) or a session_id");
+  }
+  absl::StatusOr<std::string> previous =
+      store->AssignTeam(request.match_id(), request.team(), request.strategy());
+  if (!previous.ok()) return previous.status();
+  response.set_previous(*previous);
+  int affected = 0;
+  for (const std::shared_ptr<Session>& session : registry.Sessions()) {
+    if (SessionMatchesTeam(*session, request.match_id(), request.team())) ++affected;
+  }
+  response.set_sessions_affected(affected);
+  return response;
+}
+
+pb::ReloadStrategiesResponse ToReloadResponse(const StrategyFiles::Report& report,
+                                              const std::string& dir) {
+  pb::ReloadStrategiesResponse response;
+  for (const std::string& name : report.loaded) response.add_loaded(name);
+  for (const std::string& name : report.removed) response.add_removed(name);
+  for (const StrategyFileError& error : report.errors) {
+    pb::StrategyFileError* out = response.add_errors();
+    out->set_file(error.file);
+    out->set_line(error.line);
+    out->set_column(error.column);
+    out->set_field(error.field);
+    out->set_reason(error.reason);
+  }
+  response.set_strategy_dir(dir);
+  return response;
+}
+
 AdminService::AdminService(Options options, const SessionRegistry* registry,
-                           const MetricsRegistry* metrics, const BrainService* brain)
-    : options_(std::move(options)), registry_(registry), metrics_(metrics), brain_(brain) {}
+                           const MetricsRegistry* metrics, const BrainService* brain,
+                           std::shared_ptr<StrategyStore> strategies, StrategyFiles* files)
+    : options_(std::move(options)),
+      registry_(registry),
+      metrics_(metrics),
+      brain_(brain),
+      strategies_(std::move(strategies)),
+      files_(files) {}
 
 absl::Status AdminService::Authorize(const grpc::CallbackServerContext& context) const {
   return CheckAdminToken(context.client_metadata(), options_.token);
+}
+
+absl::Status AdminService::StrategyCallAllowed(const grpc::CallbackServerContext& context) const {
+  if (absl::Status status = Authorize(context); !status.ok()) return status;
+  if (strategies_ == nullptr) {
+    return absl::FailedPreconditionError("this brain has no strategy store");
+  }
+  return absl::OkStatus();
 }
 
 grpc::ServerUnaryReactor* AdminService::Finish(grpc::CallbackServerContext* context,
@@ -158,17 +303,6 @@ grpc::ServerUnaryReactor* AdminService::Finish(grpc::CallbackServerContext* cont
   grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
   reactor->Finish(ToGrpcStatus(status));
   return reactor;
-}
-
-grpc::ServerUnaryReactor* AdminService::NotYet(grpc::CallbackServerContext* context,
-                                               absl::string_view call) {
-  if (absl::Status status = Authorize(*context); !status.ok()) return Finish(context, status);
-  return Finish(context,
-                absl::UnimplementedError(absl::StrCat(
-                    call,
-                    " is not implemented yet: strategies are compiled in and chosen per "
-                    "session by Hello.strategy; strategy management arrives when strategies "
-                    "are loaded from files")));
 }
 
 grpc::ServerUnaryReactor* AdminService::GetStats(grpc::CallbackServerContext* context,
@@ -189,26 +323,54 @@ grpc::ServerUnaryReactor* AdminService::ListSessions(grpc::CallbackServerContext
 
 grpc::ServerUnaryReactor* AdminService::ListStrategies(grpc::CallbackServerContext* context,
                                                        const pb::ListStrategiesRequest* /*request*/,
-                                                       pb::ListStrategiesResponse* /*response*/) {
-  return NotYet(context, "ListStrategies");
+                                                       pb::ListStrategiesResponse* response) {
+  if (absl::Status status = StrategyCallAllowed(*context); !status.ok()) {
+    return Finish(context, status);
+  }
+  *response = BuildStrategyList(*strategies_);
+  return Finish(context, absl::OkStatus());
 }
 
 grpc::ServerUnaryReactor* AdminService::GetActiveStrategy(
-    grpc::CallbackServerContext* context, const pb::GetActiveStrategyRequest* /*request*/,
-    pb::GetActiveStrategyResponse* /*response*/) {
-  return NotYet(context, "GetActiveStrategy");
+    grpc::CallbackServerContext* context, const pb::GetActiveStrategyRequest* request,
+    pb::GetActiveStrategyResponse* response) {
+  if (absl::Status status = StrategyCallAllowed(*context); !status.ok()) {
+    return Finish(context, status);
+  }
+  absl::StatusOr<pb::GetActiveStrategyResponse> active =
+      BuildActiveStrategy(*request, *strategies_, *registry_);
+  if (!active.ok()) return Finish(context, active.status());
+  *response = *std::move(active);
+  return Finish(context, absl::OkStatus());
 }
 
 grpc::ServerUnaryReactor* AdminService::SetStrategy(grpc::CallbackServerContext* context,
-                                                    const pb::SetStrategyRequest* /*request*/,
-                                                    pb::SetStrategyResponse* /*response*/) {
-  return NotYet(context, "SetStrategy");
+                                                    const pb::SetStrategyRequest* request,
+                                                    pb::SetStrategyResponse* response) {
+  if (absl::Status status = StrategyCallAllowed(*context); !status.ok()) {
+    return Finish(context, status);
+  }
+  absl::StatusOr<pb::SetStrategyResponse> set =
+      ApplySetStrategy(*request, strategies_.get(), *registry_);
+  if (!set.ok()) return Finish(context, set.status());
+  *response = *std::move(set);
+  return Finish(context, absl::OkStatus());
 }
 
 grpc::ServerUnaryReactor* AdminService::ReloadStrategies(
     grpc::CallbackServerContext* context, const pb::ReloadStrategiesRequest* /*request*/,
-    pb::ReloadStrategiesResponse* /*response*/) {
-  return NotYet(context, "ReloadStrategies");
+    pb::ReloadStrategiesResponse* response) {
+  if (absl::Status status = StrategyCallAllowed(*context); !status.ok()) {
+    return Finish(context, status);
+  }
+  if (files_ == nullptr) {
+    return Finish(context,
+                  absl::FailedPreconditionError(
+                      "no strategy files to reload: start ss2d-brain with --strategy_dir"));
+  }
+  // Reads a few small files; short enough for the gRPC thread.
+  *response = ToReloadResponse(files_->Reload(), files_->dir());
+  return Finish(context, absl::OkStatus());
 }
 
 }  // namespace ss2d::serving

@@ -21,8 +21,17 @@ absl::StatusOr<std::unique_ptr<Strategy>> MakeStrategyFor(const brain::v1::Hello
   return MakeBaselineStrategy();
 }
 
-SessionFactories DefaultSessionFactories() {
-  return {&MakeWorldModelFor, &MakeStrategyFor, /*world_trace_dir=*/"", /*record_dir=*/""};
+SessionFactories DefaultSessionFactories(std::shared_ptr<StrategyStore> strategies) {
+  SessionFactories factories;
+  factories.world_model = &MakeWorldModelFor;
+  factories.strategy = &MakeStrategyFor;
+  if (strategies == nullptr) {
+    StrategyStore::Options options;
+    options.default_name = kDefaultStrategyName;
+    strategies = std::make_shared<StrategyStore>(std::move(options));
+  }
+  factories.strategies = std::move(strategies);
+  return factories;
 }
 
 }  // namespace ss2d::serving

@@ -4,7 +4,9 @@
 // World model: perception (service/world/perception) by default; the
 // fullstate model when Hello.use_fullstate is set. Strategy: Hello.strategy
 // names one; "" and unknown names get kDefaultStrategyName (HelloAck.strategy tells
-// the proxy which one it got). Stateless; thread-safe.
+// the proxy which one it got). With a StrategyStore (the brain's default)
+// the store resolves the strategy instead and can swap it at run time.
+// Stateless; thread-safe.
 #ifndef SS2D_SERVICE_SERVING_MODEL_FACTORY_H_
 #define SS2D_SERVICE_SERVING_MODEL_FACTORY_H_
 
@@ -21,8 +23,9 @@ namespace ss2d::serving {
 absl::StatusOr<std::unique_ptr<WorldModel>> MakeWorldModelFor(const brain::v1::Hello& hello);
 absl::StatusOr<std::unique_ptr<Strategy>> MakeStrategyFor(const brain::v1::Hello& hello);
 
-// {MakeWorldModelFor, MakeStrategyFor}.
-SessionFactories DefaultSessionFactories();
+// {MakeWorldModelFor, MakeStrategyFor, `strategies`}; a null `strategies`
+// gets a new store of the compiled-in strategies.
+SessionFactories DefaultSessionFactories(std::shared_ptr<StrategyStore> strategies = nullptr);
 
 }  // namespace ss2d::serving
 

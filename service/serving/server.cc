@@ -1,6 +1,7 @@
 #include "service/serving/server.h"
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -51,9 +52,9 @@ constexpr char kAdminService[] = "ss2d.brain.v1.BrainAdmin";
 
 absl::StatusOr<std::unique_ptr<BrainServer>> BrainServer::Start(ServerOptions options,
                                                                 SessionFactories factories) {
-  if (!factories.world_model || !factories.strategy) {
+  if (!factories.world_model || (!factories.strategy && factories.strategies == nullptr)) {
     return absl::InvalidArgumentError(
-        "BrainServer needs both a world model and a strategy factory");
+        "BrainServer needs a world model factory and a strategy factory or store");
   }
   if (options.max_message_bytes <= 0) {
     return absl::InvalidArgumentError(
@@ -73,6 +74,27 @@ absl::StatusOr<std::unique_ptr<BrainServer>> BrainServer::Start(ServerOptions op
     server->shutdown_started_ = true;
     server->shut_down_.Notify();
   };
+  server->strategies_ = factories.strategies;
+  if (!options.strategy_dir.empty()) {
+    if (server->strategies_ == nullptr) {
+      abandon();
+      return absl::InvalidArgumentError("strategy_dir needs SessionFactories::strategies");
+    }
+    StrategyFiles::Options files;
+    files.dir = options.strategy_dir;
+    files.poll = options.strategy_poll;
+    absl::StatusOr<std::unique_ptr<StrategyFiles>> opened =
+        StrategyFiles::Open(files, server->strategies_);
+    if (!opened.ok()) {
+      abandon();
+      return opened.status();
+    }
+    server->strategy_files_ = *std::move(opened);
+    // A bad file does not stop the brain: its name is simply not loaded.
+    for (const StrategyFileError& error : server->strategy_files_->initial_report().errors) {
+      std::fprintf(stderr, "ss2d-brain: strategy file rejected: %s\n", error.ToString().c_str());
+    }
+  }
   server->registry_ =
       std::make_unique<SessionRegistry>(std::move(options.registry), std::move(factories));
   server->metrics_ = std::make_unique<MetricsRegistry>(options.metrics);
@@ -89,8 +111,9 @@ absl::StatusOr<std::unique_ptr<BrainServer>> BrainServer::Start(ServerOptions op
   server->service_ = std::make_unique<BrainService>(
       std::move(options.service), server->registry_.get(), server->executor_.get(),
       server->metrics_.get(), server->trace_.get());
-  server->admin_ = std::make_unique<AdminService>(options.admin, server->registry_.get(),
-                                                  server->metrics_.get(), server->service_.get());
+  server->admin_ = std::make_unique<AdminService>(
+      options.admin, server->registry_.get(), server->metrics_.get(), server->service_.get(),
+      server->strategies_, server->strategy_files_.get());
 
   // Both are process-wide switches, read by the ServerBuilder.
   grpc::EnableDefaultHealthCheckService(options.enable_health);

@@ -67,6 +67,11 @@ struct ServerOptions {
   std::string metrics_listen;
   // A JSON-lines file of every decision (decision_trace.h); empty: none.
   std::string decision_trace_file;
+  // Strategy files (*.textproto) loaded into SessionFactories::strategies
+  // (strategy_files.h); empty: compiled-in strategies only. Watched every
+  // strategy_poll (zero: no watcher, ReloadStrategies only).
+  std::string strategy_dir;
+  absl::Duration strategy_poll = absl::Seconds(2);
 };
 
 class BrainServer {
@@ -89,6 +94,10 @@ class BrainServer {
   SessionRegistry& registry() { return *registry_; }
   const BrainService& service() const { return *service_; }
   const MetricsRegistry& metrics() const { return *metrics_; }
+  // The strategy store (SessionFactories::strategies); may be null.
+  const std::shared_ptr<StrategyStore>& strategies() const { return strategies_; }
+  // The strategy files (ServerOptions::strategy_dir); may be null.
+  StrategyFiles* strategy_files() const { return strategy_files_.get(); }
   // The Prometheus endpoint's bound port, 0 without one.
   int metrics_port() const { return metrics_http_ == nullptr ? 0 : metrics_http_->port(); }
   // The /metrics text right now.
@@ -99,6 +108,8 @@ class BrainServer {
 
   int port_ = 0;
   std::string address_;
+  std::shared_ptr<StrategyStore> strategies_;
+  std::unique_ptr<StrategyFiles> strategy_files_;
   std::unique_ptr<SessionRegistry> registry_;
   std::unique_ptr<MetricsRegistry> metrics_;
   std::unique_ptr<DecisionTraceWriter> trace_;

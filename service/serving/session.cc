@@ -44,16 +44,25 @@ absl::StatusOr<std::unique_ptr<Session>> Session::Create(SessionKey key, std::st
   absl::StatusOr<std::unique_ptr<WorldModel>> world_model = factories.world_model(hello);
   if (!world_model.ok()) return world_model.status();
   if (absl::Status status = (*world_model)->Init(hello); !status.ok()) return status;
-  absl::StatusOr<std::unique_ptr<Strategy>> strategy = factories.strategy(hello);
-  if (!strategy.ok()) return strategy.status();
+  std::unique_ptr<Strategy> strategy;
+  if (factories.strategies == nullptr) {
+    absl::StatusOr<std::unique_ptr<Strategy>> made = factories.strategy(hello);
+    if (!made.ok()) return made.status();
+    strategy = *std::move(made);
+  }
 
   std::unique_ptr<Session> session(
       new Session(std::move(key), std::move(id), factories, std::move(clock)));
   absl::MutexLock lock(&session->mu_);
   session->hello_ = hello;
   session->world_model_ = *std::move(world_model);
-  session->strategy_ = *std::move(strategy);
-  session->SetInfo(hello, session->strategy_->name());
+  if (factories.strategies != nullptr) {
+    absl::StatusOr<bool> synced = session->SyncStrategyLocked(/*force=*/true);
+    if (!synced.ok()) return synced.status();
+  } else {
+    session->strategy_ = std::move(strategy);
+    session->SetInfo(hello, session->strategy_->name(), "factory");
+  }
   if (!factories.world_trace_dir.empty()) {
     // A trace that cannot be opened is reported, not fatal: play goes on.
     if (absl::Status st =
@@ -75,6 +84,32 @@ absl::StatusOr<std::unique_ptr<Session>> Session::Create(SessionKey key, std::st
   return session;
 }
 
+absl::StatusOr<bool> Session::SyncStrategyLocked(bool force) {
+  const StrategyStore& store = *factories_.strategies;
+  // The version first: a change after this read is seen next decision.
+  const uint64_t version = store.version();
+  if (!force && version == strategy_version_) return false;
+  StrategyStore::Resolved resolved =
+      store.Resolve({key_.match_id, key_.team_name, id_, hello_.strategy()});
+  strategy_version_ = version;
+  if (resolved.definition == definition_ && strategy_ != nullptr) {
+    SetInfo(hello_, definition_->name, std::move(resolved.via));
+    return false;
+  }
+  absl::StatusOr<std::unique_ptr<Strategy>> built = BuildStrategy(*resolved.definition);
+  if (!built.ok()) {
+    if (strategy_ == nullptr) return built.status();
+    std::fprintf(stderr, "ss2d-brain: session %s keeps strategy '%s': %s\n", id_.c_str(),
+                 definition_->name.c_str(), built.status().ToString().c_str());
+    return false;
+  }
+  strategy_ = *std::move(built);
+  // The old definition is released here unless another session holds it.
+  definition_ = std::move(resolved.definition);
+  SetInfo(hello_, definition_->name, std::move(resolved.via));
+  return true;
+}
+
 absl::Status Session::Resume(const pb::Hello& hello) {
   absl::MutexLock lock(&mu_);
   Touch();
@@ -90,14 +125,20 @@ absl::Status Session::Resume(const pb::Hello& hello) {
   WorldModel& model = world_model != nullptr ? *world_model : *world_model_;
   if (absl::Status status = model.Init(hello); !status.ok()) return status;
 
-  if (hello.strategy() != hello_.strategy()) {
+  const bool strategy_changed = hello.strategy() != hello_.strategy();
+  if (strategy_changed && factories_.strategies == nullptr) {
     absl::StatusOr<std::unique_ptr<Strategy>> strategy = factories_.strategy(hello);
     if (!strategy.ok()) return strategy.status();
     strategy_ = *std::move(strategy);
   }
   if (world_model != nullptr) world_model_ = std::move(world_model);
   hello_ = hello;
-  SetInfo(hello_, strategy_->name());
+  if (factories_.strategies != nullptr) {
+    if (strategy_changed) SyncStrategyLocked(/*force=*/true).IgnoreError();
+    SetInfo(hello_, definition_->name, strategy_via());
+  } else {
+    SetInfo(hello_, strategy_->name(), "factory");
+  }
   return absl::OkStatus();
 }
 
@@ -113,6 +154,12 @@ absl::StatusOr<pb::Decision> Session::Decide(uint64_t owner, const pb::DecisionR
         absl::StrCat("session ", id_, " (", key_.ToString(), ") was taken over by a newer stream"));
   }
   Touch();
+  bool swapped = false;
+  if (factories_.strategies != nullptr) {
+    // Never fails once the session has a strategy (see SyncStrategyLocked).
+    absl::StatusOr<bool> synced = SyncStrategyLocked(/*force=*/false);
+    swapped = synced.ok() && *synced;
+  }
   if (request.has_previous_sent()) world_model_->OnCommandsSent(FromProto(request.previous_sent()));
   world_model_->Update(request);
   const SteadyClock::time_point updated = SteadyClock::now();
@@ -143,7 +190,8 @@ absl::StatusOr<pb::Decision> Session::Decide(uint64_t owner, const pb::DecisionR
   timings->set_search_us(stats.search_us);
   if (info != nullptr) {
     info->stats = stats;
-    info->strategy = strategy_->name();
+    info->strategy = definition_ != nullptr ? definition_->name : strategy_->name();
+    info->strategy_swapped = swapped;
   }
   if (recorder_ != nullptr) {
     recorder_->RecordDecision(request, received, decision, strategy_->name());
@@ -169,15 +217,21 @@ void Session::Detach(uint64_t owner) {
   }
 }
 
-void Session::SetInfo(const pb::Hello& hello, std::string strategy) {
+void Session::SetInfo(const pb::Hello& hello, std::string strategy, std::string via) {
   absl::MutexLock lock(&info_mu_);
   strategy_name_ = std::move(strategy);
+  strategy_via_ = std::move(via);
   use_fullstate_ = hello.use_fullstate();
 }
 
 std::string Session::strategy_name() const {
   absl::MutexLock lock(&info_mu_);
   return strategy_name_;
+}
+
+std::string Session::strategy_via() const {
+  absl::MutexLock lock(&info_mu_);
+  return strategy_via_;
 }
 
 bool Session::use_fullstate() const {

@@ -29,6 +29,7 @@
 #include "service/behavior/strategy.h"
 #include "service/serving/metrics.h"
 #include "service/serving/session_recorder.h"
+#include "service/strategy/strategy_store.h"
 #include "service/world/perception/world_trace.h"
 #include "service/world/world_model.h"
 #include "ss2d/brain/v1/session.pb.h"
@@ -43,7 +44,14 @@ using StrategyFactory =
 // How sessions build their parts; see model_factory.h for the defaults.
 struct SessionFactories {
   WorldModelFactory world_model;
+  // Used only when `strategies` is null.
   StrategyFactory strategy;
+  // The named strategies and their assignments (hot swap): when set, a
+  // session resolves its strategy here (StrategyStore::Resolve) at its
+  // start and again at the start of every decision after the store's
+  // version moved, building a new Strategy instance when the resolved
+  // definition changed.
+  std::shared_ptr<StrategyStore> strategies;
   // When not empty, every session writes a world-model trace (one JSON line
   // per decision, see service/world/perception/world_trace.h) into this
   // directory as <team>_<unum>.jsonl.
@@ -89,8 +97,10 @@ std::chrono::steady_clock::time_point DecisionDeadline(
 // What Decide tells its caller beside the Decision.
 struct DecisionInfo {
   DecisionStats stats;
-  // The strategy that decided.
+  // The strategy that decided (its definition's name with a store).
   std::string strategy;
+  // It was swapped in at the start of this decision.
+  bool strategy_swapped = false;
 };
 
 class Session {
@@ -110,10 +120,16 @@ class Session {
   // A resuming stream's hello. When it differs from the session's hello, the
   // session re-initializes: a new world model if the hello selects another
   // kind (use_fullstate), WorldModel::Init otherwise; a new strategy if the
-  // strategy name changed. Unchanged: world model and strategy kept.
+  // strategy name changed (with a store: re-resolved, so assignments still
+  // win over the hello). Unchanged: world model and strategy kept.
   absl::Status Resume(const brain::v1::Hello& hello) ABSL_LOCKS_EXCLUDED(mu_);
 
-  // One decision: previous_sent -> OnCommandsSent, Update, Decide. `owner`
+  // One decision: [strategy swap] -> previous_sent -> OnCommandsSent,
+  // Update, Decide. With a strategy store, a moved store version first
+  // re-resolves the strategy; a changed definition gets a new Strategy
+  // instance (its memory starts afresh). A definition that fails to build
+  // keeps the running strategy (reported on stderr): a swap never fails a
+  // decision. `owner`
   // is the token from Attach; `received` when the request arrived. Fills
   // the Decision's timings (queued, world_update, decide, reply, total,
   // nodes, depth) and, when given, `info`.
@@ -133,6 +149,9 @@ class Session {
   const SessionKey& key() const { return key_; }
   const std::string& id() const { return id_; }
   std::string strategy_name() const ABSL_LOCKS_EXCLUDED(info_mu_);
+  // How the store chose it ("session", "team", "hello", "default", ...;
+  // "factory" without a store).
+  std::string strategy_via() const ABSL_LOCKS_EXCLUDED(info_mu_);
   bool use_fullstate() const ABSL_LOCKS_EXCLUDED(info_mu_);
   // This session's latency histograms (recorded by the streams using it).
   const std::shared_ptr<StageHistograms>& metrics() const { return metrics_; }
@@ -143,7 +162,12 @@ class Session {
  private:
   Session(SessionKey key, std::string id, const SessionFactories& factories, Clock clock);
   void Touch() { last_active_ns_.store(absl::ToUnixNanos(clock_())); }
-  void SetInfo(const brain::v1::Hello& hello, std::string strategy) ABSL_LOCKS_EXCLUDED(info_mu_);
+  void SetInfo(const brain::v1::Hello& hello, std::string strategy, std::string via)
+      ABSL_LOCKS_EXCLUDED(info_mu_);
+  // With a store: resolves the strategy for hello_ and, when the
+  // definition differs from definition_, builds and installs it. Returns
+  // whether it swapped; `force` re-resolves whatever the version.
+  absl::StatusOr<bool> SyncStrategyLocked(bool force) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
 
   const SessionKey key_;
   const std::string id_;
@@ -160,12 +184,17 @@ class Session {
   // a whole decision).
   mutable absl::Mutex info_mu_;
   std::string strategy_name_ ABSL_GUARDED_BY(info_mu_);
+  std::string strategy_via_ ABSL_GUARDED_BY(info_mu_);
   bool use_fullstate_ ABSL_GUARDED_BY(info_mu_) = false;
 
   mutable absl::Mutex mu_;
   brain::v1::Hello hello_ ABSL_GUARDED_BY(mu_);
   std::unique_ptr<WorldModel> world_model_ ABSL_GUARDED_BY(mu_);
   std::unique_ptr<Strategy> strategy_ ABSL_GUARDED_BY(mu_);
+  // With a store: what strategy_ was built from, and the store version it
+  // was resolved at.
+  StrategyStore::DefinitionPtr definition_ ABSL_GUARDED_BY(mu_);
+  uint64_t strategy_version_ ABSL_GUARDED_BY(mu_) = 0;
   // Open only with SessionFactories::world_trace_dir.
   WorldTraceWriter trace_ ABSL_GUARDED_BY(mu_);
   // Open only with SessionFactories::record_dir (and until a write fails).

@@ -75,7 +75,11 @@ void SessionRegistry::Remove(const Attached& attached) {
   absl::MutexLock lock(&mu_);
   if (!attached.session->IsOwner(attached.token)) return;
   auto it = sessions_.find(attached.session->key());
-  if (it != sessions_.end() && it->second == attached.session) sessions_.erase(it);
+  if (it != sessions_.end() && it->second == attached.session) {
+    sessions_.erase(it);
+    if (factories_.strategies != nullptr)
+      factories_.strategies->ForgetSession(attached.session->id());
+  }
   attached.session->Detach(attached.token);
 }
 
@@ -90,6 +94,7 @@ int SessionRegistry::DropIdleLocked() {
   for (auto it = sessions_.begin(); it != sessions_.end();) {
     const Session& session = *it->second;
     if (!session.attached() && now - session.last_active() > options_.idle_timeout) {
+      if (factories_.strategies != nullptr) factories_.strategies->ForgetSession(session.id());
       sessions_.erase(it++);
       ++dropped;
     } else {

@@ -23,6 +23,22 @@ ss2d_test(serving_ops_test
 target_compile_definitions(serving_ops_test PRIVATE
     SS2D_OPS_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
 
+# Strategy hot swap: store, sessions, admin calls over gRPC.
+ss2d_test(serving_strategy_test
+  SRCS
+    strategy_swap_test.cc
+  DEPS ss2d_serving ss2d_strategy
+  LABELS serving)
+
+# ss2d-admin against a real ss2d-brain on 127.0.0.1 (Python, stdlib only).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME admin_cli_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/admin_cli_test.py
+                   ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(admin_cli_test PROPERTIES LABELS "serving;tools" TIMEOUT 300)
+endif()
+
 # Python checks (stdlib only): the report tool, and the deployment files.
 # Exit code 77 = skipped (a tool they need is absent).
 find_package(Python3 COMPONENTS Interpreter)

@@ -45,7 +45,8 @@ def check_compose(repo):
     if result.returncode != 0:
         return fail(f"docker-compose config: {result.stderr.strip()}")
     out = result.stdout
-    for needle in (FAKE_IMAGE, "brain:50051", "Dockerfile.brain", "Dockerfile.agent"):
+    for needle in (FAKE_IMAGE, "brain:50051", "Dockerfile.brain", "Dockerfile.agent",
+                   "--strategy_dir=/etc/ss2d/strategies", "/etc/ss2d/strategies"):
         if needle not in out:
             return fail(f"docker-compose config output lacks {needle!r}")
     env.pop("RCSSSERVER_IMAGE")
@@ -162,6 +163,26 @@ def check_structure(repo):
         problems.append("the Deployment's pods lack the prometheus.io/scrape annotation")
     if "name: ss2d-strategies" not in deployment:
         problems.append("the Deployment does not mount the ss2d-strategies ConfigMap")
+    if "--strategy_dir=/etc/ss2d/strategies" not in deployment:
+        problems.append("the Deployment's brain does not load --strategy_dir=/etc/ss2d/strategies")
+    # The ConfigMap's strategy files are copies of strategies/ (kustomize
+    # cannot read outside deploy/k8s): every one listed, each identical.
+    shipped = sorted(f for f in os.listdir(os.path.join(repo, "strategies"))
+                     if f.endswith(".textproto"))
+    generated = re.findall(r"^      - strategies/(\S+\.textproto)$",
+                           section(kustomization, "configMapGenerator", 0), re.M)
+    if sorted(generated) != shipped:
+        problems.append(f"configMapGenerator lists {sorted(generated)}, strategies/ has {shipped}")
+    for name in shipped:
+        copy = os.path.join(k8s, "strategies", name)
+        if not os.path.exists(copy) or open(copy).read() != open(
+                os.path.join(repo, "strategies", name)).read():
+            problems.append(f"deploy/k8s/strategies/{name} differs from strategies/{name} "
+                            f"(cp strategies/*.textproto deploy/k8s/strategies/)")
+    brain = section(services, "brain", 2)
+    if "--strategy_dir=/etc/ss2d/strategies" not in brain or \
+            "./strategies:/etc/ss2d/strategies" not in brain:
+        problems.append("compose's brain does not mount ./strategies as its --strategy_dir")
     if "sessionAffinity: ClientIP" not in kinds.get("Service", ""):
         problems.append("the Service lacks sessionAffinity: ClientIP")
     if "name: ss2d-brain" not in section(kinds.get("HorizontalPodAutoscaler", ""), "spec", 0):

@@ -1,6 +1,6 @@
 // Operations equipment of the brain, in-process on 127.0.0.1 (port 0) with
 // real clients: the admin service's token check, GetStats/ListSessions after
-// real decisions, the strategy stubs, the Prometheus endpoint scraped with a
+// real decisions, the strategy calls without a store, the Prometheus endpoint scraped with a
 // raw socket, gRPC health checking and reflection (spoken with generic
 // stubs, since their client code is not installed), the decision trace and
 // the new DecisionTimings fields.
@@ -185,22 +185,23 @@ TEST_F(OpsTest, AdminWithoutConfiguredTokenIsDisabled) {
   EXPECT_THAT(status.error_message(), HasSubstr("--admin_token"));
 }
 
-TEST_F(OpsTest, StrategyCallsAreUnimplementedForNow) {
+TEST_F(OpsTest, StrategyCallsNeedAStrategyStore) {
+  // FakeFactories have a strategy factory but no StrategyStore.
   Start(WithToken());
   pb::ListStrategiesResponse list;
   grpc::Status status = admin_->ListStrategies(Context(kToken).get(), {}, &list);
-  EXPECT_EQ(status.error_code(), grpc::StatusCode::UNIMPLEMENTED);
-  EXPECT_THAT(status.error_message(), HasSubstr("Hello.strategy"));
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+  EXPECT_THAT(status.error_message(), HasSubstr("strategy store"));
   pb::GetActiveStrategyResponse active;
   EXPECT_EQ(admin_->GetActiveStrategy(Context(kToken).get(), {}, &active).error_code(),
-            grpc::StatusCode::UNIMPLEMENTED);
+            grpc::StatusCode::FAILED_PRECONDITION);
   pb::SetStrategyResponse set;
   EXPECT_EQ(admin_->SetStrategy(Context(kToken).get(), {}, &set).error_code(),
-            grpc::StatusCode::UNIMPLEMENTED);
+            grpc::StatusCode::FAILED_PRECONDITION);
   pb::ReloadStrategiesResponse reload;
   EXPECT_EQ(admin_->ReloadStrategies(Context(kToken).get(), {}, &reload).error_code(),
-            grpc::StatusCode::UNIMPLEMENTED);
-  // Unauthenticated callers learn nothing more.
+            grpc::StatusCode::FAILED_PRECONDITION);
+  // The token check comes first.
   EXPECT_EQ(admin_->SetStrategy(Context("").get(), {}, &set).error_code(),
             grpc::StatusCode::UNAUTHENTICATED);
 }
