@@ -23,6 +23,7 @@ configMapGenerator:
       - strategies/chain.textproto
       - strategies/rules.textproto
       - strategies/rules_classic.textproto
+      - strategies/rules_goal_side_marks.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain

@@ -43,6 +43,8 @@ std::vector<std::shared_ptr<const StrategyDefinition>> CompiledInDefinitions() {
       Make("chain", kPlannerChain, {}, "chain-action search on the ball (service/chain)"),
       Make("rules_classic", kPlannerRules, ClassicRulesConfig({}),
            "rules with the defence parameters of the first matches (A/B reference)"),
+      Make("rules_goal_side_marks", kPlannerRules, GoalSideMarksConfig({}),
+           "rules with straight goal-side marks, no zones (A/B reference of the zone marking)"),
       Make("baseline", kPlannerBaseline, {}, "the first BaselineStrategy"),
   };
 }

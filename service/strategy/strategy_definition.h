@@ -51,7 +51,7 @@ struct StrategyDefinition {
 absl::StatusOr<std::unique_ptr<Strategy>> BuildStrategy(const StrategyDefinition& definition);
 
 // The compiled-in definitions, the same as MakeStrategy's names: "rules",
-// "chain", "rules_classic", "baseline".
+// "chain", "rules_classic", "rules_goal_side_marks", "baseline".
 std::vector<std::shared_ptr<const StrategyDefinition>> CompiledInDefinitions();
 
 // The compiled-in definition called `name`, or nullptr.

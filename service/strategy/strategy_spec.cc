@@ -327,8 +327,10 @@ std::shared_ptr<const StrategyDefinition> DefinitionFromSpec(
   const std::string base_name = spec.base().empty() ? "rules" : spec.base();
   std::shared_ptr<const StrategyDefinition> base = CompiledInDefinition(base_name);
   if (base == nullptr) {
-    report.Top("base", absl::StrCat("unknown base '", spec.base(),
-                                    "'; known: rules, chain, rules_classic, baseline"));
+    report.Top(
+        "base",
+        absl::StrCat("unknown base '", spec.base(),
+                     "'; known: rules, chain, rules_classic, rules_goal_side_marks, baseline"));
     return nullptr;
   }
   auto definition = std::make_shared<StrategyDefinition>(*base);

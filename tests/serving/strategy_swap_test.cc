@@ -73,7 +73,8 @@ pb::DecisionRequest Request(int cycle) {
 
 TEST(StrategyStoreTest, CompiledInNamesAreThere) {
   StrategyStore store;
-  for (const char* name : {"rules", "chain", "rules_classic", "baseline"}) {
+  for (const char* name :
+       {"rules", "chain", "rules_classic", "rules_goal_side_marks", "baseline"}) {
     std::shared_ptr<const StrategyDefinition> definition = store.Find(name);
     ASSERT_NE(definition, nullptr) << name;
     EXPECT_EQ(definition->source, "compiled-in");
@@ -82,7 +83,7 @@ TEST(StrategyStoreTest, CompiledInNamesAreThere) {
     EXPECT_NE(*built, nullptr);
   }
   EXPECT_EQ(store.Find("nope"), nullptr);
-  EXPECT_EQ(store.List().size(), 4u);
+  EXPECT_EQ(store.List().size(), 5u);
   // rules_classic differs from rules where ClassicRulesConfig says.
   EXPECT_EQ(store.Find("rules_classic")->config.tackle.min_probability, 0.8);
   EXPECT_NE(store.Find("rules")->config.tackle.min_probability, 0.8);

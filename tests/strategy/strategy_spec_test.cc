@@ -64,7 +64,8 @@ TEST(StrategySpecTest, BindingsCoverEveryProtoField) {
 }
 
 TEST(StrategySpecTest, ShippedFilesEqualTheCompiledInStrategies) {
-  for (const char* name : {"rules", "chain", "rules_classic", "baseline"}) {
+  for (const char* name :
+       {"rules", "chain", "rules_classic", "rules_goal_side_marks", "baseline"}) {
     SCOPED_TRACE(name);
     const std::string file = std::string(SS2D_STRATEGY_DIR) + "/" + name + ".textproto";
     const std::string text = ReadFile(file);

@@ -340,6 +340,7 @@ int Dump(const std::vector<std::string>& args) {
   if (definition == nullptr) {
     std::fprintf(stderr,
                  "ss2d-admin: no compiled-in strategy '%s' (rules, chain, rules_classic, "
+                 "rules_goal_side_marks, "
                  "baseline)\n",
                  args[0].c_str());
     return kBadRequest;
