@@ -52,6 +52,9 @@ absl::StatusOr<SessionReplay> Replay(const serving::Recording& recording,
     factories.strategy = [name](const pb::Hello&) -> absl::StatusOr<std::unique_ptr<Strategy>> {
       return MakeStrategy(name);
     };
+    // The factory is used only without a strategy store (which would pick
+    // the recorded Hello's strategy).
+    factories.strategies = nullptr;
   }
 
   const pb::Hello& hello = recording.entries.front().hello();
