@@ -3,7 +3,7 @@
 // the shipped recorded match, data/recordings) over gRPC at 10 Hz.
 //
 //   ss2d_load_bench [--sessions 22,88,220] [--cycles 200] [--find_max]
-//                   [--swaps K] [--workers W] [--brain_bin PATH]
+//                   [--swaps K] [--skip N] [--workers W] [--brain_bin PATH]
 //
 // Per run it starts a fresh ss2d-brain (--listen 127.0.0.1:0, admin token),
 // opens N PlayerSession streams (one channel each, like N proxies), and
@@ -70,6 +70,8 @@ ABSL_FLAG(int, workers, 0, "the brain's --workers (0 = its default: one per hard
 ABSL_FLAG(std::string, brain_bin, "", "the ss2d-brain binary (default: next to this one)");
 ABSL_FLAG(std::string, recordings, SS2D_SOURCE_DIR "/data/recordings",
           "recordings (ss2d-brain --record_dir) whose requests the players send");
+ABSL_FLAG(int, skip, 0,
+          "requests skipped at the start of each recording (e.g. the thinks before kick-off)");
 ABSL_FLAG(int, deadline_ms, 40, "the requests' deadline_ms (the proxy's default)");
 ABSL_FLAG(std::string, brain_log, "/dev/null", "the brain's stdout+stderr go here");
 
@@ -499,8 +501,14 @@ int main(int argc, char** argv) {
     }
     Stream stream;
     stream.hello = recording->entries.front().hello();
+    int to_skip = absl::GetFlag(FLAGS_skip);
     for (const pb::RecordEntry& entry : recording->entries) {
-      if (entry.has_decision()) stream.requests.push_back(entry.decision().request());
+      if (!entry.has_decision()) continue;
+      if (to_skip > 0) {
+        --to_skip;
+        continue;
+      }
+      stream.requests.push_back(entry.decision().request());
     }
     shortest = std::min(shortest, stream.requests.size());
     streams.push_back(std::move(stream));
