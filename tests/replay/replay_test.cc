@@ -367,6 +367,38 @@ TEST(ReplayTest, ChainStrategyRecordingReplaysIdentically) {
   EXPECT_GT(same_nodes, same->decisions.size() / 2);
 }
 
+// --world_trace: the replayed session writes the brain's world-model trace,
+// one JSON line per decision, so a perception change can be scored offline
+// against the match's .rcg.
+TEST(ReplayTest, WorldTraceHasOneLinePerDecision) {
+  const std::string dir = TempDir("replay_world_trace");
+  const int decisions = RecordTranscript(dir, "");
+  ASSERT_GT(decisions, 20);
+  absl::StatusOr<Recording> recording = ReadRecording(RecordingFiles(dir)->front());
+  ASSERT_TRUE(recording.ok()) << recording.status();
+  replay::ReplayOptions options;
+  options.world_trace_dir = dir + "/world";
+  std::filesystem::create_directories(options.world_trace_dir);
+  absl::StatusOr<replay::SessionReplay> replayed = replay::Replay(*recording, options);
+  ASSERT_TRUE(replayed.ok()) << replayed.status();
+  std::vector<std::filesystem::path> traces;
+  for (const auto& entry : std::filesystem::directory_iterator(options.world_trace_dir)) {
+    traces.push_back(entry.path());
+  }
+  ASSERT_EQ(traces.size(), 1u);
+  std::ifstream in(traces.front());
+  std::string line;
+  int lines = 0, with_ball = 0;
+  while (std::getline(in, line)) {
+    ++lines;
+    EXPECT_EQ(line.front(), '{');
+    EXPECT_NE(line.find("\"cycle\""), std::string::npos);
+    if (line.find("\"ball\"") != std::string::npos) ++with_ball;
+  }
+  EXPECT_EQ(lines, decisions);
+  EXPECT_EQ(with_ball, lines);
+}
+
 TEST(ReplayTest, PercentileIsNearestRank) {
   EXPECT_EQ(replay::Percentile({}, 0.5), 0.0);
   EXPECT_EQ(replay::Percentile({5, 1, 3, 2, 4}, 0.5), 3.0);

@@ -2,7 +2,7 @@
 // through the brain's world model and strategy and prints whether every
 // decision came out the same, and a latency summary per stage.
 //
-//   ss2d-replay [--strategy NAME] [--per_decision] [--trace FILE]
+//   ss2d-replay [--strategy NAME] [--per_decision] [--trace FILE] [--world_trace DIR]
 //               [--expect_identical] [--allow_truncated] PATH...
 //   ss2d-replay --cut_to_cycle C --out DIR PATH...     (shorten recordings)
 //
@@ -32,6 +32,9 @@ ABSL_FLAG(bool, per_decision, false,
           "world_update/decide/total us");
 ABSL_FLAG(std::string, trace, "",
           "write the replay's decision trace (JSON lines, as ss2d-brain --decision_trace) here");
+ABSL_FLAG(std::string, world_trace, "",
+          "write each replayed session's world-model trace (as ss2d-brain --world_trace) into "
+          "this directory (created if missing), for ss2d-world-accuracy against the match's .rcg");
 ABSL_FLAG(bool, expect_identical, false, "exit 3 unless every decision equals the recorded one");
 ABSL_FLAG(bool, allow_truncated, false,
           "replay the complete entries of a recording cut mid-entry instead of refusing it");
@@ -139,6 +142,16 @@ int main(int argc, char** argv) {
 
   ss2d::replay::ReplayOptions options;
   options.strategy = absl::GetFlag(FLAGS_strategy);
+  options.world_trace_dir = absl::GetFlag(FLAGS_world_trace);
+  if (!options.world_trace_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(options.world_trace_dir, error);
+    if (error) {
+      std::fprintf(stderr, "ss2d-replay: --world_trace %s: %s\n", options.world_trace_dir.c_str(),
+                   error.message().c_str());
+      return 2;
+    }
+  }
   std::vector<ss2d::replay::SessionReplay> replays;
   for (const ss2d::serving::Recording& recording : recordings) {
     absl::StatusOr<ss2d::replay::SessionReplay> replay =

@@ -41,6 +41,7 @@ absl::StatusOr<SessionReplay> Replay(const serving::Recording& recording,
     return absl::InvalidArgumentError(absl::StrCat(recording.path, ": no Hello"));
   }
   serving::SessionFactories factories = serving::DefaultSessionFactories();
+  factories.world_trace_dir = options.world_trace_dir;
   if (!options.strategy.empty()) {
     if (MakeStrategy(options.strategy) == nullptr) {
       std::string known;

@@ -29,6 +29,12 @@ struct ReplayOptions {
   // A strategy by name (MakeStrategy) instead of the recorded one; "" =
   // the one the session had (its Hello's).
   std::string strategy;
+  // When not empty, an existing directory: every replayed session writes its
+  // world-model trace there (as ss2d-brain --world_trace), so a perception
+  // change can be scored offline against the recorded match's .rcg with
+  // ss2d-world-accuracy. The sensor inputs and the commands the proxy sent
+  // are recorded, so the trace does not depend on the replayed decisions.
+  std::string world_trace_dir;
 };
 
 // One replayed decision.

@@ -156,6 +156,87 @@ void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_p
   const size_t n = static_cast<size_t>(std::max(1, options_.samples));
   const size_t min_alive = static_cast<size_t>(std::max(1, options_.min_survivors));
   std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto sample_vel = [&](const Vector2D& around, double spread) {
+    if (has_vel) {
+      return self_vel + e * (vr_lo + (vr_hi - vr_lo) * u01(rng_)) +
+             e_perp * (vt_lo + (vt_hi - vt_lo) * u01(rng_));
+    }
+    return around + Vector2D(spread * (2.0 * u01(rng_) - 1.0), spread * (2.0 * u01(rng_) - 1.0));
+  };
+  // New hypotheses come from a polar grid over the see's sector ([lo, hi] x
+  // abs_dir +- dir_tol): only the cells that can hold the ball (a focus
+  // point leaves part of [lo, hi]; a heard disk a smaller patch) are drawn
+  // from, weighted by their area, so almost every draw is accepted and the
+  // work stays near `n` checks whatever the see (no open-ended rejection).
+  const int kd = std::max(1, options_.seed_dist_cells);
+  const int ka = std::max(1, options_.seed_dir_cells);
+  const double cell_d = (hi - lo) / kd;
+  const double cell_a = 2.0 * dir_tol / ka;
+  struct Cell {
+    double d0;
+    double a0;
+  };
+  auto candidate_cells = [&](bool in_disk, std::vector<Cell>* cells, std::vector<double>* weights) {
+    cells->clear();
+    weights->clear();
+    for (int i = 0; i < kd; ++i) {
+      const double d0 = lo + i * cell_d;
+      const double dc = d0 + 0.5 * cell_d;
+      const double half_diag = 0.5 * std::hypot(cell_d, DegToRad(cell_a) * (d0 + cell_d));
+      bool dist_ok = !focused;
+      if (focused) {
+        // The cell can hold the ball when its inner edge, centre or outer
+        // edge fits on the central ray (the set's gaps are wider than a cell
+        // only where the test is strict enough to see them).
+        for (double d : {d0, dc, d0 + cell_d}) {
+          if (dist_consistent(self_pos + Vector2D::Polar(d, abs_dir), d)) {
+            dist_ok = true;
+            break;
+          }
+        }
+      }
+      if (!dist_ok) continue;
+      for (int j = 0; j < ka; ++j) {
+        const double a0 = abs_dir - dir_tol + j * cell_a;
+        if (in_disk) {
+          const Vector2D c = self_pos + Vector2D::Polar(dc, a0 + 0.5 * cell_a);
+          if (c.Dist(heard_pos_) > heard_radius_ + half_diag) continue;
+        }
+        cells->push_back({d0, a0});
+        weights->push_back(dc);
+      }
+    }
+  };
+  // Draws up to `want` hypotheses from the cells; each is tested with
+  // `accept` within a budget of tries_per_sample * want draws. With
+  // `fill_unchecked` the rest (budget spent) are taken from the cells
+  // untested: they are in the sector, close to the set.
+  auto draw = [&](const std::vector<Cell>& cells, const std::vector<double>& weights, size_t want,
+                  const Vector2D& vel_around, double vel_spread, bool in_disk, bool fill_unchecked,
+                  std::vector<Sample>* out) {
+    if (cells.empty()) return;
+    std::discrete_distribution<size_t> pick_cell(weights.begin(), weights.end());
+    const size_t budget = static_cast<size_t>(std::max(1, options_.seed_tries_per_sample)) * want;
+    size_t tries = 0;
+    while (out->size() < want) {
+      const Cell& c = cells[pick_cell(rng_)];
+      const double d = c.d0 + cell_d * u01(rng_);
+      Sample s;
+      s.pos = self_pos + Vector2D::Polar(d, c.a0 + cell_a * u01(rng_));
+      s.vel = sample_vel(vel_around, vel_spread);
+      if (tries < budget) {
+        ++tries;
+        const bool ok =
+            dist_consistent(s.pos, d) && (!in_disk || s.pos.Dist(heard_pos_) <= heard_radius_);
+        if (!ok) continue;
+      } else if (!fill_unchecked) {
+        return;
+      }
+      out->push_back(s);
+    }
+  };
+  std::vector<Cell> cells;
+  std::vector<double> weights;
   last_see_used_heard_ = false;
   if (heard_valid_) {
     // The heard disk: keep the hypotheses inside it, or sample the disk's
@@ -166,19 +247,9 @@ void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_p
     }
     if (inside.size() < min_alive) {
       inside.clear();
-      for (int tries = 0; tries < 20 * static_cast<int>(n) && inside.size() < n; ++tries) {
-        Sample s;
-        const double rr = heard_radius_ * std::sqrt(u01(rng_));
-        s.pos = heard_pos_ + Vector2D::Polar(rr, 360.0 * u01(rng_));
-        if (has_vel) {
-          s.vel = self_vel + e * (vr_lo + (vr_hi - vr_lo) * u01(rng_)) +
-                  e_perp * (vt_lo + (vt_hi - vt_lo) * u01(rng_));
-        } else {
-          s.vel = heard_vel_ + Vector2D(options_.vel_jitter * (2.0 * u01(rng_) - 1.0),
-                                        options_.vel_jitter * (2.0 * u01(rng_) - 1.0));
-        }
-        if (consistent(s)) inside.push_back(s);
-      }
+      candidate_cells(/*in_disk=*/true, &cells, &weights);
+      draw(cells, weights, n, heard_vel_, options_.vel_jitter, /*in_disk=*/true,
+           /*fill_unchecked=*/false, &inside);
     }
     if (inside.size() >= min_alive) {
       alive = std::move(inside);
@@ -188,34 +259,25 @@ void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_p
   if (alive.size() < min_alive) {
     // Re-seed uniformly over the see's set; the estimate stays raw.
     samples_.clear();
-    // With a focus point only part of [lo, hi] fits: rejection-sample it,
-    // uniform over [lo, hi] if (unexpectedly) nothing fits.
-    const int max_tries = focused ? 30 * static_cast<int>(n) : 0;
-    int tries = 0;
-    while (samples_.size() < n) {
-      Sample s;
-      const double d = lo + (hi - lo) * u01(rng_);
-      s.pos = self_pos + Vector2D::Polar(d, abs_dir + dir_tol * (2.0 * u01(rng_) - 1.0));
-      if (tries < max_tries) {
-        ++tries;
-        if (!dist_consistent(s.pos, d)) continue;
+    candidate_cells(/*in_disk=*/false, &cells, &weights);
+    if (cells.empty()) {
+      // Nothing on the ray fits (our pose is off): the whole sector.
+      for (int i = 0; i < kd; ++i) {
+        for (int j = 0; j < ka; ++j) {
+          cells.push_back({lo + i * cell_d, abs_dir - dir_tol + j * cell_a});
+          weights.push_back(lo + (i + 0.5) * cell_d);
+        }
       }
-      if (has_vel) {
-        const double vr = vr_lo + (vr_hi - vr_lo) * u01(rng_);
-        const double vt = vt_lo + (vt_hi - vt_lo) * u01(rng_);
-        s.vel = self_vel + e * vr + e_perp * vt;
-      } else {
-        s.vel = state_.vel + Vector2D(options_.vel_spread * (2.0 * u01(rng_) - 1.0),
-                                      options_.vel_spread * (2.0 * u01(rng_) - 1.0));
-      }
-      samples_.push_back(s);
     }
+    draw(cells, weights, n, state_.vel, options_.vel_spread, /*in_disk=*/false,
+         /*fill_unchecked=*/true, &samples_);
     return;
   }
   // Refill from the survivors with a jitter that stays in the set.
   std::uniform_int_distribution<size_t> pick(0, alive.size() - 1);
   samples_ = alive;
-  for (int tries = 0; samples_.size() < n && tries < 8 * static_cast<int>(n); ++tries) {
+  const int refill_budget = std::max(1, options_.refill_tries_per_sample) * static_cast<int>(n);
+  for (int tries = 0; samples_.size() < n && tries < refill_budget; ++tries) {
     Sample s = alive[pick(rng_)];
     s.pos += Vector2D(options_.pos_jitter * (2.0 * u01(rng_) - 1.0),
                       options_.pos_jitter * (2.0 * u01(rng_) - 1.0));

@@ -70,12 +70,21 @@ class BallTracker {
     // Log-space distance quantization step of the ball (quantize_step).
     double dist_quant_step = 0.1;
     // Hypotheses kept, and the fewest consistent ones to trust the set.
-    int samples = 1000;
+    int samples = 600;
     int min_survivors = 10;
     // Slack on the see's set: direction (deg, beyond the 0.5 rounding) and
     // distance (relative), for our own pose error.
     double dir_slack = 0.3;
     double dist_slack = 0.003;
+    // Work bound per see (the filter runs in every decision): new
+    // hypotheses are drawn from a seed_dist_cells x seed_dir_cells polar grid
+    // over the see's sector, only from the cells that can hold the ball,
+    // with at most seed_tries_per_sample * samples tests; a refill from the
+    // survivors makes at most refill_tries_per_sample * samples draws.
+    int seed_dist_cells = 48;
+    int seed_dir_cells = 4;
+    int seed_tries_per_sample = 3;
+    int refill_tries_per_sample = 4;
     // Refill jitter (uniform +-, per axis): position m, velocity m/cycle.
     double pos_jitter = 0.05;
     double vel_jitter = 0.02;
