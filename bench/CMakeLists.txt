@@ -30,3 +30,9 @@ target_compile_definitions(ss2d_load_bench PRIVATE SS2D_SOURCE_DIR="${PROJECT_SO
 target_link_libraries(ss2d_load_bench PRIVATE ss2d_serving absl::flags absl::flags_parse
     absl::str_format gRPC::grpc++ Threads::Threads)
 add_dependencies(ss2d_load_bench ss2d-brain)
+
+# team state: one team's marking per cycle alone vs shared (TeamState)
+add_executable(ss2d_bench_team_state team_state_bench.cc)
+target_include_directories(ss2d_bench_team_state PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(ss2d_bench_team_state PRIVATE ${SS2D_WARNINGS})
+target_link_libraries(ss2d_bench_team_state PRIVATE benchmark::benchmark ss2d_serving)

@@ -147,6 +147,27 @@ BodyCmd ChainStrategy::GoTo(const DecisionContext& ctx, const Vector2D& target, 
   return TurnTo(ctx.body(), self, ctx.ball().pos);
 }
 
+std::optional<Vector2D> ChainStrategy::MarkSpot(const DecisionContext& ctx, TeamPhase phase) {
+  const WorldState& w = ctx.world();
+  const ServerParam& sp = ctx.sp();
+  const size_t unum = static_cast<size_t>(w.self.unum);
+  const auto assign = [&] {
+    TeamHomes homes{};
+    for (int u = 1; u <= 11; ++u) homes[static_cast<size_t>(u)] = formation_.Home(u, w, phase, sp);
+    return assigner_.Assign(w, homes, ChaserUnum(ctx), sp);
+  };
+  if (config_.shared_marking && team_ != nullptr) {
+    const TeamCycle cycle = TeamCycle::Of(w);
+    const TeamDecisions::MarkingPtr marking =
+        team_->Marking(cycle, [&] { return TeamMarking::From(assign(), w, cycle, w.self.unum); });
+    if (unum < marking->assigned.size() && marking->assigned[unum]) return marking->spot[unum];
+    return std::nullopt;
+  }
+  const MarkAssignment marks = assign();
+  if (marks.opponent[unum] >= 0 || marks.zone[unum]) return marks.spot[unum];
+  return std::nullopt;
+}
+
 BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
   const WorldState& w = ctx.world();
   const ServerParam& sp = ctx.sp();
@@ -168,13 +189,10 @@ BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
         target = support_.SupportTarget(ctx, home, ball_at);
       }
     } else if (phase == TeamPhase::kDefend) {
-      TeamHomes homes{};
-      for (int u = 1; u <= 11; ++u)
-        homes[static_cast<size_t>(u)] = formation_.Home(u, w, phase, sp);
-      const MarkAssignment marks = assigner_.Assign(w, homes, ChaserUnum(ctx), sp);
-      if (marks.opponent[static_cast<size_t>(unum)] >= 0 || marks.zone[static_cast<size_t>(unum)]) {
-        target = marks.spot[static_cast<size_t>(unum)];
+      if (const std::optional<Vector2D> spot = MarkSpot(ctx, phase)) {
+        target = *spot;
         thr = 0.5;
+        last_mark_spot_ = spot;
       }
       if (w.ball.pos.x < 0.0) urgency = RunUrgency::kCritical;
     }
@@ -274,6 +292,7 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
     models_ = std::make_unique<SkillModels>(params, config_.models);
   }
   UpdateMemory(world);
+  last_mark_spot_.reset();
   if (stats != nullptr) *stats = DecisionStats{};
   search_stats_ = DecisionStats{};
   const ServerParam& sp = params.server;

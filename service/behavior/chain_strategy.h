@@ -12,6 +12,9 @@
 //   goalie             Goalie
 //   every cycle        StaminaPolicy on every dash, ViewControl (neck +
 //                      view width), SayPolicy (ball / pass messages)
+// With StrategyConfig::shared_marking and a team attached (SetTeam), the
+// defence follows one marking assignment per team and cycle
+// (TeamDecisions::Marking).
 // Memory across cycles: the play mode's start, the last set-play kick (no
 // second touch), who touched the ball last (back-pass rule), the skills'
 // plans. One instance per player session; not thread-safe.
@@ -28,6 +31,7 @@
 #include "service/behavior/strategy_config.h"
 #include "service/behavior/team/on_ball_executor.h"
 #include "service/behavior/team/on_ball_planner.h"
+#include "service/behavior/team/team_decisions.h"
 
 namespace ss2d {
 
@@ -39,6 +43,11 @@ class ChainStrategy : public Strategy {
   std::string name() const override { return name_; }
   PlayerCommands Decide(const WorldState& world, const MatchParams& params,
                         const DecisionBudget& budget, DecisionStats* stats) override;
+  void SetTeam(std::shared_ptr<TeamDecisions> team) override { team_ = std::move(team); }
+
+  // The marking spot this player went for in its last decision, if it
+  // marked (for tests and logs).
+  const std::optional<Vector2D>& last_mark_spot() const { return last_mark_spot_; }
 
   // The last on-ball action planned (for tests and logs).
   const std::optional<OnBallAction>& last_action() const { return last_action_; }
@@ -56,6 +65,9 @@ class ChainStrategy : public Strategy {
   BodyCmd OnBall(const DecisionContext& ctx, const DecisionBudget& budget, bool set_play,
                  std::optional<KickReport>* kick, std::vector<LookTarget>* look);
   BodyCmd Position(const DecisionContext& ctx, TeamPhase phase);
+  // Whether this player marks now, and where: its own assignment, or with
+  // shared_marking the team's one for this cycle.
+  std::optional<Vector2D> MarkSpot(const DecisionContext& ctx, TeamPhase phase);
   BodyCmd GoTo(const DecisionContext& ctx, const Vector2D& target, double dist_thr,
                RunUrgency urgency);
 
@@ -73,8 +85,11 @@ class ChainStrategy : public Strategy {
   OnBallExecutor executor_;
   ViewControl view_;
   std::unique_ptr<SkillModels> models_;
+  // The team's shared decisions (null: none attached).
+  std::shared_ptr<TeamDecisions> team_;
 
   std::optional<OnBallAction> last_action_;
+  std::optional<Vector2D> last_mark_spot_;
   // The on-ball search of the current decision (reset by each Decide).
   DecisionStats search_stats_;
   PlayMode mode_;

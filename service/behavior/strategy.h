@@ -4,10 +4,13 @@
 // on-ball planner, off-ball movement, defensive assignment, budgets). One
 // instance per session: it may keep memory across cycles of that player.
 // Decide must return within `budget.deadline`; it is not thread-safe.
+// The serving layer attaches the team's shared decisions (SetTeam) so that
+// a strategy may follow one decision per team and cycle.
 #ifndef SS2D_SERVICE_BEHAVIOR_STRATEGY_H_
 #define SS2D_SERVICE_BEHAVIOR_STRATEGY_H_
 
 #include <chrono>
+#include <memory>
 #include <string>
 
 #include "service/action/player_commands.h"
@@ -15,6 +18,8 @@
 #include "service/world/world_state.h"
 
 namespace ss2d {
+
+class TeamDecisions;
 
 struct DecisionBudget {
   // Wall-clock time by which Decide must have returned.
@@ -36,6 +41,11 @@ class Strategy {
   virtual std::string name() const = 0;
   virtual PlayerCommands Decide(const WorldState& world, const MatchParams& params,
                                 const DecisionBudget& budget, DecisionStats* stats) = 0;
+  // The shared decisions of this player's team (team/team_decisions.h),
+  // set before the first Decide and again on every new instance; null:
+  // the player decides alone. A strategy that does not coordinate with
+  // its team ignores it.
+  virtual void SetTeam(std::shared_ptr<TeamDecisions> /*team*/) {}
 };
 
 }  // namespace ss2d

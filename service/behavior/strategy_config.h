@@ -88,6 +88,13 @@ struct StrategyConfig {
   // Face rotation per cycle while searching (degrees): about a narrow view
   // cone per cycle, two per normal-view see.
   double ball_search_turn = 60.0;
+  // One marking assignment per team and cycle: the first player of the
+  // team that marks in a cycle computes the assignment from its world and
+  // publishes it to the team's shared state (team/team_decisions.h); its
+  // teammates in that cycle stand where it says instead of computing their
+  // own. Needs the brain's team state (one brain serving the whole team);
+  // without it, or off, every player assigns from its own world.
+  bool shared_marking = false;
 };
 
 }  // namespace ss2d

@@ -17,6 +17,7 @@ ss2d_library(ss2d_serving
     session.cc
     session_recorder.cc
     session_registry.cc
+    team_state.cc
   DEPS ss2d_world ss2d_perception ss2d_behavior ss2d_strategy ss2d_proto ss2d_params
     absl::flags absl::status absl::statusor absl::strings absl::synchronization absl::time
     absl::flat_hash_map absl::hash absl::any_invocable gRPC::grpc++ gRPC::grpc++_reflection Threads::Threads)

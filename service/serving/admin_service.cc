@@ -103,6 +103,21 @@ pb::GetStatsResponse BuildStats(const pb::GetStatsRequest& request, const Metric
     FillSeries(series, buckets, out);
   }
 
+  for (const TeamState::Snapshot& team : registry.TeamSnapshots()) {
+    pb::TeamStateStats* out = response.add_team_states();
+    out->set_match_id(team.key.match_id);
+    out->set_team(team.key.team_name);
+    out->set_sessions(static_cast<uint32_t>(team.sessions));
+    out->set_sessions_joined(team.sessions_joined);
+    out->set_decisions(team.decisions);
+    out->set_cycles(team.cycles);
+    for (const uint64_t n : team.cycles_by_decisions) out->add_cycles_by_decisions(n);
+    out->set_marking_computed(team.marking_computed);
+    out->set_marking_reused(team.marking_reused);
+    out->set_marking_waited(team.marking_waited);
+    out->set_marking_published(team.marking_published);
+  }
+
   std::vector<std::shared_ptr<Session>> sessions = registry.Sessions();
   response.set_sessions_alive(sessions.size());
   if (request.include_sessions()) {

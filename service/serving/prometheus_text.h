@@ -9,14 +9,23 @@
 //   ss2d_series_stream_errors_total  counter, streams ended with an error
 //   ss2d_stream_errors_total     counter by code (all streams)
 //   ss2d_sessions, ss2d_open_streams, ss2d_uptime_seconds  gauges
+// Per team state (labels match, team; team_state.h):
+//   ss2d_team_sessions           gauge, sessions of the team alive
+//   ss2d_team_decisions_total    counter, decisions of the team's sessions
+//   ss2d_team_cycles_total       counter, distinct cycles they fell in
+//   ss2d_team_decisions_per_cycle  histogram over finished cycles
+//   ss2d_team_marking_total      counter by result: computed, reused,
+//                                waited (a subset of reused), published
 // Pure function; thread-safe.
 #ifndef SS2D_SERVICE_SERVING_PROMETHEUS_TEXT_H_
 #define SS2D_SERVICE_SERVING_PROMETHEUS_TEXT_H_
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "service/serving/metrics.h"
+#include "service/serving/team_state.h"
 
 namespace ss2d::serving {
 
@@ -24,6 +33,8 @@ namespace ss2d::serving {
 struct BrainGauges {
   uint64_t sessions = 0;
   int64_t open_streams = 0;
+  // SessionRegistry::TeamSnapshots.
+  std::vector<TeamState::Snapshot> teams;
 };
 
 std::string RenderPrometheus(const MetricsRegistry::Snapshot& snapshot, const BrainGauges& gauges);

@@ -198,6 +198,7 @@ std::string BrainServer::RenderMetrics() const {
   BrainGauges gauges;
   gauges.sessions = registry_->size();
   gauges.open_streams = service_->open_streams();
+  gauges.teams = registry_->TeamSnapshots();
   return RenderPrometheus(metrics_->Take(), gauges);
 }
 

@@ -104,6 +104,7 @@ absl::StatusOr<bool> Session::SyncStrategyLocked(bool force) {
     return false;
   }
   strategy_ = *std::move(built);
+  strategy_->SetTeam(team());
   // The old definition is released here unless another session holds it.
   definition_ = std::move(resolved.definition);
   SetInfo(hello_, definition_->name, std::move(resolved.via));
@@ -130,6 +131,7 @@ absl::Status Session::Resume(const pb::Hello& hello) {
     absl::StatusOr<std::unique_ptr<Strategy>> strategy = factories_.strategy(hello);
     if (!strategy.ok()) return strategy.status();
     strategy_ = *std::move(strategy);
+    strategy_->SetTeam(team());
   }
   if (world_model != nullptr) world_model_ = std::move(world_model);
   hello_ = hello;
@@ -173,6 +175,9 @@ absl::StatusOr<pb::Decision> Session::Decide(uint64_t owner, const pb::DecisionR
   const PlayerCommands commands =
       strategy_->Decide(world_model_->state(), world_model_->params(), budget, &stats);
   const SteadyClock::time_point decided = SteadyClock::now();
+  if (const std::shared_ptr<TeamState> team = this->team()) {
+    team->CountDecision(TeamCycle::Of(world_model_->state()));
+  }
 
   pb::Decision decision;
   decision.set_sequence(request.sequence());
@@ -215,6 +220,20 @@ void Session::Detach(uint64_t owner) {
     attached_.store(false);
     Touch();
   }
+}
+
+void Session::JoinTeam(std::shared_ptr<TeamState> team) {
+  absl::MutexLock lock(&mu_);
+  {
+    absl::MutexLock info_lock(&info_mu_);
+    team_ = team;
+  }
+  if (strategy_ != nullptr) strategy_->SetTeam(std::move(team));
+}
+
+std::shared_ptr<TeamState> Session::team() const {
+  absl::MutexLock lock(&info_mu_);
+  return team_;
 }
 
 void Session::SetInfo(const pb::Hello& hello, std::string strategy, std::string via) {

@@ -6,6 +6,10 @@
 // Exactly one stream owns a session at a time (the last one attached); a
 // decision from a stream that lost ownership is refused with ABORTED.
 //
+// A session belongs to its team's TeamState (JoinTeam, by the registry):
+// it counts its decisions there and hands it to every Strategy instance it
+// builds (Strategy::SetTeam).
+//
 // Thread-safety: all methods are thread-safe. Decide and Resume serialize
 // on the session's mutex (the world model and strategy are not
 // thread-safe); last_active(), attached(), strategy_name(), use_fullstate()
@@ -29,6 +33,7 @@
 #include "service/behavior/strategy.h"
 #include "service/serving/metrics.h"
 #include "service/serving/session_recorder.h"
+#include "service/serving/team_state.h"
 #include "service/strategy/strategy_store.h"
 #include "service/world/perception/world_trace.h"
 #include "service/world/world_model.h"
@@ -159,6 +164,12 @@ class Session {
   absl::Time last_active() const { return absl::FromUnixNanos(last_active_ns_.load()); }
   uint64_t decisions() const { return decisions_.load(); }
 
+  // Makes `team` this session's team state and hands it to the strategy
+  // (the registry calls it once, before the session is used).
+  void JoinTeam(std::shared_ptr<TeamState> team) ABSL_LOCKS_EXCLUDED(mu_, info_mu_);
+  // Null until JoinTeam.
+  std::shared_ptr<TeamState> team() const ABSL_LOCKS_EXCLUDED(info_mu_);
+
  private:
   Session(SessionKey key, std::string id, const SessionFactories& factories, Clock clock);
   void Touch() { last_active_ns_.store(absl::ToUnixNanos(clock_())); }
@@ -186,6 +197,7 @@ class Session {
   std::string strategy_name_ ABSL_GUARDED_BY(info_mu_);
   std::string strategy_via_ ABSL_GUARDED_BY(info_mu_);
   bool use_fullstate_ ABSL_GUARDED_BY(info_mu_) = false;
+  std::shared_ptr<TeamState> team_ ABSL_GUARDED_BY(info_mu_);
 
   mutable absl::Mutex mu_;
   brain::v1::Hello hello_ ABSL_GUARDED_BY(mu_);

@@ -1,5 +1,7 @@
 #include "service/serving/session_registry.h"
 
+#include <algorithm>
+#include <tuple>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -16,6 +18,23 @@ absl::Status SessionRegistry::CheckCapacityLocked() {
   return absl::ResourceExhaustedError(absl::StrCat("session limit reached: ", sessions_.size(),
                                                    " of at most ", options_.max_sessions,
                                                    " sessions are in use"));
+}
+
+void SessionRegistry::InsertLocked(SessionKey key, const std::shared_ptr<Session>& session) {
+  std::shared_ptr<TeamState>& team = teams_[TeamKey{key.match_id, key.team_name}];
+  if (team == nullptr) team = std::make_shared<TeamState>(TeamKey{key.match_id, key.team_name});
+  team->Join();
+  // Not yet visible to any other stream: no decision runs on it.
+  session->JoinTeam(team);
+  sessions_.emplace(std::move(key), session);
+}
+
+void SessionRegistry::ForgetLocked(const Session& session) {
+  if (factories_.strategies != nullptr) factories_.strategies->ForgetSession(session.id());
+  auto it = teams_.find(TeamKey{session.key().match_id, session.key().team_name});
+  if (it != teams_.end() && it->second == session.team() && it->second->Leave() == 0) {
+    teams_.erase(it);
+  }
 }
 
 absl::StatusOr<SessionRegistry::Attached> SessionRegistry::ResumeExisting(
@@ -59,7 +78,7 @@ absl::StatusOr<SessionRegistry::Attached> SessionRegistry::Attach(const brain::v
     } else {
       if (absl::Status status = CheckCapacityLocked(); !status.ok()) return status;
       token = session->Attach();
-      sessions_.emplace(std::move(key), session);
+      InsertLocked(std::move(key), session);
       return Attached{std::move(session), token, /*resumed=*/false};
     }
   }
@@ -77,8 +96,7 @@ void SessionRegistry::Remove(const Attached& attached) {
   auto it = sessions_.find(attached.session->key());
   if (it != sessions_.end() && it->second == attached.session) {
     sessions_.erase(it);
-    if (factories_.strategies != nullptr)
-      factories_.strategies->ForgetSession(attached.session->id());
+    ForgetLocked(*attached.session);
   }
   attached.session->Detach(attached.token);
 }
@@ -94,7 +112,7 @@ int SessionRegistry::DropIdleLocked() {
   for (auto it = sessions_.begin(); it != sessions_.end();) {
     const Session& session = *it->second;
     if (!session.attached() && now - session.last_active() > options_.idle_timeout) {
-      if (factories_.strategies != nullptr) factories_.strategies->ForgetSession(session.id());
+      ForgetLocked(session);
       sessions_.erase(it++);
       ++dropped;
     } else {
@@ -115,6 +133,29 @@ std::vector<std::shared_ptr<Session>> SessionRegistry::Sessions() const {
   all.reserve(sessions_.size());
   for (const auto& [key, session] : sessions_) all.push_back(session);
   return all;
+}
+
+std::shared_ptr<TeamState> SessionRegistry::FindTeam(const TeamKey& key) const {
+  absl::MutexLock lock(&mu_);
+  auto it = teams_.find(key);
+  return it == teams_.end() ? nullptr : it->second;
+}
+
+std::vector<std::shared_ptr<TeamState>> SessionRegistry::Teams() const {
+  absl::MutexLock lock(&mu_);
+  std::vector<std::shared_ptr<TeamState>> all;
+  all.reserve(teams_.size());
+  for (const auto& [key, team] : teams_) all.push_back(team);
+  return all;
+}
+
+std::vector<TeamState::Snapshot> SessionRegistry::TeamSnapshots() const {
+  std::vector<TeamState::Snapshot> snapshots;
+  for (const std::shared_ptr<TeamState>& team : Teams()) snapshots.push_back(team->Take());
+  std::sort(snapshots.begin(), snapshots.end(), [](const auto& a, const auto& b) {
+    return std::tie(a.key.match_id, a.key.team_name) < std::tie(b.key.match_id, b.key.team_name);
+  });
+  return snapshots;
 }
 
 std::shared_ptr<Session> SessionRegistry::Find(const SessionKey& key) const {

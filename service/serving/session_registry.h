@@ -9,6 +9,10 @@
 // server's janitor and whenever the registry is full). At most
 // `max_sessions` exist; beyond that Attach fails with RESOURCE_EXHAUSTED.
 //
+// Teams: the sessions of one (match_id, team_name) share one TeamState
+// (team_state.h), created with the team's first session and forgotten when
+// its last session is removed or dropped as idle.
+//
 // Thread-safe. The registry's lock is never held while a world model or
 // strategy runs (factories, Init and Resume run outside it).
 #ifndef SS2D_SERVICE_SERVING_SESSION_REGISTRY_H_
@@ -25,6 +29,7 @@
 #include "absl/synchronization/mutex.h"
 #include "absl/time/time.h"
 #include "service/serving/session.h"
+#include "service/serving/team_state.h"
 #include "ss2d/brain/v1/session.pb.h"
 
 namespace ss2d::serving {
@@ -68,9 +73,22 @@ class SessionRegistry {
   std::vector<std::shared_ptr<Session>> Sessions() const ABSL_LOCKS_EXCLUDED(mu_);
   std::shared_ptr<Session> Find(const SessionKey& key) const ABSL_LOCKS_EXCLUDED(mu_);
 
+  // The state of the team `key` (null when it has no session), and every
+  // team's, in no particular order.
+  std::shared_ptr<TeamState> FindTeam(const TeamKey& key) const ABSL_LOCKS_EXCLUDED(mu_);
+  std::vector<std::shared_ptr<TeamState>> Teams() const ABSL_LOCKS_EXCLUDED(mu_);
+  // Every team's counters, sorted by (match_id, team_name).
+  std::vector<TeamState::Snapshot> TeamSnapshots() const ABSL_LOCKS_EXCLUDED(mu_);
+
  private:
   int DropIdleLocked() ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
   absl::Status CheckCapacityLocked() ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
+  // Adds a new session to the registry and to its team (created if new).
+  void InsertLocked(SessionKey key, const std::shared_ptr<Session>& session)
+      ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
+  // The session leaves the registry: forgets its strategy assignments, and
+  // the team when it was its last session.
+  void ForgetLocked(const Session& session) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
   absl::StatusOr<Attached> ResumeExisting(std::shared_ptr<Session> session,
                                           const brain::v1::Hello& hello, uint64_t token);
 
@@ -79,6 +97,7 @@ class SessionRegistry {
 
   mutable absl::Mutex mu_;
   absl::flat_hash_map<SessionKey, std::shared_ptr<Session>> sessions_ ABSL_GUARDED_BY(mu_);
+  absl::flat_hash_map<TeamKey, std::shared_ptr<TeamState>> teams_ ABSL_GUARDED_BY(mu_);
   uint64_t next_id_ ABSL_GUARDED_BY(mu_) = 1;
 };
 

@@ -60,3 +60,11 @@ if(Python3_Interpreter_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/deploy_check
   set_tests_properties(deploy_compose_config deploy_k8s_manifests deploy_k8s_structure
                        PROPERTIES LABELS "deploy" SKIP_RETURN_CODE 77)
 endif()
+
+# Team state: per (match, team) shared state, its counters, shared marking
+# through SessionRegistry and Session::Decide (multi-threaded).
+ss2d_test(serving_team_test
+  SRCS
+    team_state_test.cc
+  DEPS ss2d_serving
+  LABELS serving)

@@ -228,6 +228,20 @@ int Stats(Client& client) {
   for (const pb::SeriesStats& s : response.sessions()) {
     PrintSeriesLine(absl::StrCat("session ", s.session_id(), " (", s.strategy(), ")"), s);
   }
+  if (response.team_states_size() > 0) {
+    std::printf("%-40s %8s %9s %8s %8s %8s %8s %9s\n", "team state", "sessions", "decisions",
+                "cycles", "mark cmp", "mark use", "mark wait", "mark pub");
+  }
+  for (const pb::TeamStateStats& t : response.team_states()) {
+    std::printf("%-40s %8u %9llu %8llu %8llu %8llu %8llu %9llu\n",
+                absl::StrCat("team ", t.match_id(), "/", t.team()).c_str(), t.sessions(),
+                static_cast<unsigned long long>(t.decisions()),
+                static_cast<unsigned long long>(t.cycles()),
+                static_cast<unsigned long long>(t.marking_computed()),
+                static_cast<unsigned long long>(t.marking_reused()),
+                static_cast<unsigned long long>(t.marking_waited()),
+                static_cast<unsigned long long>(t.marking_published()));
+  }
   return kOk;
 }
 
