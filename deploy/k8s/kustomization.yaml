@@ -24,6 +24,8 @@ configMapGenerator:
       - strategies/rules.textproto
       - strategies/rules_classic.textproto
       - strategies/rules_goal_side_marks.textproto
+      - strategies/rules_screen.textproto
+      - strategies/rules_screen_block.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain

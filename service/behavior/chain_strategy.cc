@@ -122,8 +122,10 @@ bool ChainStrategy::ShouldIntercept(const DecisionContext& ctx) const {
       (ctx.TheirCycles() <= others || w.ball.pos.x < 0.0)) {
     return true;
   }
-  // Press with a second player when they get the ball in our third.
-  if (w.ball.pos.x < config_.press_x && ctx.TheirCycles() < ctx.OurCycles()) {
+  // Press with a second player when they get the ball in our third
+  // (unless that player blocks the shot lane: PressOptions::shot_zone_abs_y).
+  if (w.ball.pos.x < config_.press_x && ctx.TheirCycles() < ctx.OurCycles() &&
+      press_.Role(ctx) != PressRole::kBlock) {
     int faster = 0;
     const auto& tm = ctx.intercept().teammates();
     for (size_t i = 0; i < w.teammates.size() && i < tm.size(); ++i) {

@@ -200,6 +200,35 @@ TEST_F(GoalieTest, RunsAtAShotOnGoalEvenWhenADefenderIsNearer) {
   EXPECT_FALSE(goalie_.ShotOnGoal(ctx_wide));
 }
 
+// With holding_mid_gap / mid_gap the midfield screens in front of the back
+// line while they attack from x -26.6 (match 8: the holding midfielder's
+// home was 3.4 m behind the line).
+TEST(DynamicFormationTest, MidfieldScreensInFrontOfTheBackLine) {
+  const MatchParams mp = DefaultParams();
+  const ServerParam& sp = mp.server;
+  WorldState w = PlayOn(6, {-40.0, 0.0}, 0.0, {-26.6, -11.1});
+  const DynamicFormation plain;
+  const double line = plain.BackLineX(w, TeamPhase::kDefend);
+  EXPECT_LT(plain.Home(6, w, TeamPhase::kDefend, sp).x, line);  // the old shape
+  DynamicFormationOptions o;
+  o.holding_mid_gap = 4.0;
+  o.mid_gap = 7.0;
+  const DynamicFormation screen(o);
+  EXPECT_DOUBLE_EQ(screen.BackLineX(w, TeamPhase::kDefend), line);
+  EXPECT_GE(screen.Home(6, w, TeamPhase::kDefend, sp).x, line + 4.0 - 1e-9);
+  EXPECT_GE(screen.Home(7, w, TeamPhase::kDefend, sp).x, line + 7.0 - 1e-9);
+  EXPECT_GE(screen.Home(8, w, TeamPhase::kDefend, sp).x, line + 7.0 - 1e-9);
+  // The backs do not move.
+  EXPECT_DOUBLE_EQ(screen.Home(2, w, TeamPhase::kDefend, sp).x,
+                   plain.Home(2, w, TeamPhase::kDefend, sp).x);
+  // A ball wide and deeper than the screen (a cut-back from the by-line):
+  // the midfield still holds the edge of the box.
+  w.ball.pos = Vector2D(-47.0, 18.0);
+  const double deep_line = screen.BackLineX(w, TeamPhase::kDefend);
+  EXPECT_GE(screen.Home(6, w, TeamPhase::kDefend, sp).x, deep_line + 4.0 - 1e-9);
+  EXPECT_LT(plain.Home(6, w, TeamPhase::kDefend, sp).x, deep_line + 4.0);
+}
+
 TEST(DynamicFormationTest, BackLineStepsUpBehindTheBall) {
   const MatchParams mp = DefaultParams();
   DynamicFormation f;
@@ -341,6 +370,44 @@ TEST(PressPolicyTest, SecondFastestBlocksTheDribbleLaneFastestChases) {
   far.teammates[0].pos = Vector2D(31.0, 7.0);
   DecisionContext ctx_far(far, models);
   EXPECT_EQ(press.Role(ctx_far), PressRole::kNone);
+}
+
+// In the central shooting zone near our box the second fastest blocks the
+// shot lane when shot_zone_abs_y is set; wide of it, or with it off, it
+// does not.
+TEST(PressPolicyTest, ShotZoneBlockStandsInTheShotLane) {
+  const MatchParams mp = DefaultParams();
+  SkillModels models(mp);
+  const Vector2D ball(-39.0, 3.0);
+  WorldState w = PlayOn(3, {-45.0, 1.0}, 0.0, ball);
+  w.opponents.push_back(Player(false, 9, ball + Vector2D(0.4, 0.0)));
+  w.teammates.push_back(Player(true, 6, {-38.0, 4.5}));  // next to the ball: chases
+  w.teammates.push_back(Player(true, 2, {-44.0, -8.0}));
+  DecisionContext ctx(w, models);
+  EXPECT_EQ(PressPolicy().Role(ctx), PressRole::kNone);  // off by default
+  PressOptions o;
+  o.shot_zone_abs_y = 12.0;
+  PressPolicy press(o);
+  ASSERT_EQ(press.Role(ctx), PressRole::kBlock);
+  const Vector2D spot = press.BlockSpot(ctx);
+  const Vector2D goal(-52.5, 0.0);
+  EXPECT_NEAR((spot - ball).Cross(goal - ball) / (goal - ball).Length(), 0.0, 0.5);
+  EXPECT_LT(spot.x, ball.x);
+  // Wide of the zone (near the by-line): the defenders mark instead.
+  WorldState wide = w;
+  wide.ball.pos = Vector2D(-39.0, 20.0);
+  wide.opponents[0].pos = wide.ball.pos + Vector2D(0.4, 0.0);
+  wide.teammates[0].pos = Vector2D(-38.0, 21.5);
+  wide.self.pos = Vector2D(-45.0, 15.0);
+  DecisionContext ctx_wide(wide, models);
+  EXPECT_EQ(press.Role(ctx_wide), PressRole::kNone);
+  // Inside the goal area (below shot_zone_min_x): no block either.
+  WorldState deep = w;
+  deep.ball.pos = Vector2D(-49.0, 2.0);
+  deep.opponents[0].pos = deep.ball.pos + Vector2D(0.4, 0.0);
+  deep.teammates[0].pos = Vector2D(-48.5, 3.0);
+  DecisionContext ctx_deep(deep, models);
+  EXPECT_EQ(press.Role(ctx_deep), PressRole::kNone);
 }
 
 TEST(PressPolicyTest, AStaleTeammateDoesNotTakeTheChaseFromSelf) {

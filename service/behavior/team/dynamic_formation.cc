@@ -62,6 +62,19 @@ Vector2D DynamicFormation::OutsideCircle(const Vector2D& p, const Vector2D& cent
   return center + dir.WithLength(r);
 }
 
+double DynamicFormation::BackLineX(const WorldState& w, TeamPhase phase) const {
+  const DynamicFormationOptions& o = options_;
+  const Vector2D ball = w.ball.pos;
+  // One line, goal-side of the ball.
+  double line = -36.0 + ball.x * o.back_x_share +
+                (phase == TeamPhase::kAttack ? o.attack_shift : 0.0) -
+                (phase == TeamPhase::kDefend ? o.defend_shift : 0.0);
+  if (phase != TeamPhase::kAttack || ball.x < 0.0)
+    line = std::min(line, ball.x - o.line_behind_ball);
+  line = std::max(line, std::min(ball.x - o.max_line_gap, o.max_step_up_line_x));
+  return std::clamp(line, o.min_back_line_x, o.max_back_line_x);
+}
+
 Vector2D DynamicFormation::Home(int unum, const WorldState& w, TeamPhase phase,
                                 const ServerParam& sp) const {
   const DynamicFormationOptions& o = options_;
@@ -81,15 +94,12 @@ Vector2D DynamicFormation::Home(int unum, const WorldState& w, TeamPhase phase,
   if (phase == TeamPhase::kDefend) x -= o.defend_shift;
 
   if (IsBack(role)) {
-    // One line, goal-side of the ball.
-    double line = -36.0 + ball.x * o.back_x_share +
-                  (phase == TeamPhase::kAttack ? o.attack_shift : 0.0) -
-                  (phase == TeamPhase::kDefend ? o.defend_shift : 0.0);
-    if (phase != TeamPhase::kAttack || ball.x < 0.0)
-      line = std::min(line, ball.x - o.line_behind_ball);
-    line = std::max(line, std::min(ball.x - o.max_line_gap, o.max_step_up_line_x));
-    line = std::clamp(line, o.min_back_line_x, o.max_back_line_x);
-    x = line + (role == Role::kSideBack ? 1.0 : 0.0);
+    x = BackLineX(w, phase) + (role == Role::kSideBack ? 1.0 : 0.0);
+  } else if (role == Role::kDefensiveMid || role == Role::kMidfielder) {
+    // In front of the back line (a screen), also when the ball is deeper:
+    // the edge of the box is where the cut-backs are shot from.
+    const double gap = role == Role::kDefensiveMid ? o.holding_mid_gap : o.mid_gap;
+    if (gap > 0.0) x = std::max(x, BackLineX(w, phase) + gap);
   }
 
   // Play-mode rules.

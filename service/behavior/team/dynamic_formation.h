@@ -63,6 +63,15 @@ struct DynamicFormationOptions {
   // our half by kickoff_half_margin.
   double circle_margin = 1.0;
   double kickoff_half_margin = 0.5;
+  // The holding midfielder (6) and the midfielders (7, 8) stand at least
+  // this far in front of the back line (metres), wherever the ball is (the
+  // edge of the box is where helios shoots its cut-backs from, match 8:
+  // the whole team stood at x -42..-47 in the box): without it the holding
+  // midfielder's home fell behind the back line while they attacked (ball
+  // x -26.6: DM -45.0, line -41.6) and their receivers stood free between
+  // the lines (match 8). 0 = off.
+  double holding_mid_gap = 0.0;
+  double mid_gap = 0.0;
 };
 
 class DynamicFormation {
@@ -75,6 +84,10 @@ class DynamicFormation {
 
   // Home position of `unum` for the world's ball and play mode.
   Vector2D Home(int unum, const WorldState& w, TeamPhase phase, const ServerParam& sp) const;
+
+  // The back four's line x (before the side backs' +1 m) for the world's
+  // ball and `phase`.
+  double BackLineX(const WorldState& w, TeamPhase phase) const;
 
   // The `move` target before a kick-off; `our_kickoff` puts the kick-off
   // taker (kKickOffTaker) at the ball and a receiver near it.

@@ -1,5 +1,6 @@
 #include "service/behavior/team/press_policy.h"
 
+#include <cmath>
 #include <cstddef>
 
 namespace ss2d {
@@ -36,7 +37,11 @@ PressRole PressPolicy::Role(const DecisionContext& ctx) const {
   if (faster > 1) return PressRole::kNone;
   if (ctx.TheirCycles() >= ctx.OurCycles()) return PressRole::kNone;
   const Vector2D p = TheirBallPoint(ctx);
-  if (p.x > options_.block_x || p.x < options_.min_block_x) return PressRole::kNone;
+  const bool shot_zone =
+      p.x >= options_.shot_zone_min_x && std::fabs(p.y) < options_.shot_zone_abs_y;
+  if (p.x > options_.block_x || (p.x < options_.min_block_x && !shot_zone)) {
+    return PressRole::kNone;
+  }
   if (w.self.pos.Dist(BlockSpot(ctx)) > options_.max_block_run) return PressRole::kNone;
   return PressRole::kBlock;
 }

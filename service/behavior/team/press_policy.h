@@ -7,7 +7,9 @@
 // it stands on the dribble lane between that point and the centre of our
 // goal, block_dist from the ball, so the holder runs into it (and into a
 // tackle). Nearer our goal the defenders mark instead (the strategy's
-// press_x rule may send a second chaser there). Stateless; thread-safe.
+// press_x rule may send a second chaser there), except in the central
+// shooting zone (shot_zone_abs_y), where the second fastest blocks the
+// shot lane. Stateless; thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_TEAM_PRESS_POLICY_H_
 #define SS2D_SERVICE_BEHAVIOR_TEAM_PRESS_POLICY_H_
 
@@ -34,6 +36,13 @@ struct PressOptions {
   // Teammates' cycles count this much more per cycle since they were
   // seen (DecisionContext::TeammateCycles).
   double teammate_staleness_factor = 0.5;
+  // Below min_block_x the second fastest still blocks while the ball point
+  // is central (|y| below shot_zone_abs_y) and above shot_zone_min_x: it
+  // stands in the shot lane. (In match 8, 12 of the 14 goals were shots
+  // from x -36..-44 with |y| < 10 and our nearest player 3-9 m from the
+  // shooter.) 0 = off.
+  double shot_zone_abs_y = 0.0;
+  double shot_zone_min_x = -47.0;
 };
 
 enum class PressRole {
