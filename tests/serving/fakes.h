@@ -10,7 +10,9 @@
 #include <memory>
 #include <string>
 
+#include "absl/synchronization/mutex.h"
 #include "absl/synchronization/notification.h"
+#include "absl/time/time.h"
 #include "service/behavior/strategy.h"
 #include "service/serving/session.h"
 #include "service/world/world_model.h"
@@ -105,6 +107,26 @@ inline brain::v1::Hello MakeHello(const std::string& match, const std::string& t
   hello.set_use_fullstate(true);
   return hello;
 }
+
+// A clock the test moves by hand.
+class ManualClock {
+ public:
+  absl::Time Now() {
+    absl::MutexLock lock(&mu_);
+    return now_;
+  }
+  void Advance(absl::Duration d) {
+    absl::MutexLock lock(&mu_);
+    now_ += d;
+  }
+  Session::Clock AsClock() {
+    return [this] { return Now(); };
+  }
+
+ private:
+  absl::Mutex mu_;
+  absl::Time now_ = absl::FromUnixSeconds(1'000'000);
+};
 
 }  // namespace ss2d::serving::testing
 

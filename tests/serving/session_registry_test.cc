@@ -14,27 +14,8 @@ namespace pb = ::ss2d::brain::v1;
 using ::ss2d::serving::testing::FakeCounters;
 using ::ss2d::serving::testing::FakeFactories;
 using ::ss2d::serving::testing::MakeHello;
+using ::ss2d::serving::testing::ManualClock;
 using SteadyClock = std::chrono::steady_clock;
-
-// A clock the test moves by hand.
-class ManualClock {
- public:
-  absl::Time Now() {
-    absl::MutexLock lock(&mu_);
-    return now_;
-  }
-  void Advance(absl::Duration d) {
-    absl::MutexLock lock(&mu_);
-    now_ += d;
-  }
-  Session::Clock AsClock() {
-    return [this] { return Now(); };
-  }
-
- private:
-  absl::Mutex mu_;
-  absl::Time now_ = absl::FromUnixSeconds(1'000'000);
-};
 
 class SessionRegistryTest : public ::testing::Test {
  protected:
