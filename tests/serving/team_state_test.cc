@@ -28,6 +28,7 @@
 #include "service/serving/session_registry.h"
 #include "service/strategy/strategy_spec.h"
 #include "service/strategy/strategy_store.h"
+#include "tests/behavior/behavior_test_util.h"
 #include "tests/serving/fakes.h"
 
 namespace ss2d::serving {
@@ -456,21 +457,8 @@ class ConstructedWorldModel final : public WorldModel {
   MatchParams params_;
 };
 
-MatchParams DefaultParams() {
-  MatchParams mp;
-  mp.types.push_back(PlayerType{}.Derive(mp.server));
-  return mp;
-}
-
-PlayerState Player(bool ours, int unum, Vector2D pos) {
-  PlayerState p;
-  p.ours = ours;
-  p.unum = unum;
-  p.goalie = unum == 1;
-  p.pos = pos;
-  p.pos_count = p.vel_count = p.body_count = 0;
-  return p;
-}
+using ::ss2d::testing_util::DefaultParams;
+using ::ss2d::testing_util::Player;
 
 // Our homes in defence, roughly: a 4-3-3 in our half.
 const Vector2D kOurs[12] = {{},       {-50, 0},   {-38, -6}, {-38, 6},   {-36, -16}, {-36, 16},
