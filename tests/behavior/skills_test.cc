@@ -281,6 +281,12 @@ TEST_F(SkillsTest, SayTellsTheKickedBall) {
   EXPECT_EQ(msg->kind, SayMessage::Kind::kPass);
   EXPECT_EQ(msg->receiver, 9);
   EXPECT_NEAR(msg->ball_vel.x, 2.0, 0.02);
+  EXPECT_TRUE(msg->kick);
+  // A kick without a receiver (dribble, clear) is a kick report too.
+  auto dribble = DecodeSay(*DecideSay(ctx, KickReport{{1.0, 0.0}, 0, {}}));
+  ASSERT_TRUE(dribble.ok());
+  EXPECT_EQ(dribble->kind, SayMessage::Kind::kBall);
+  EXPECT_TRUE(dribble->kick);
   // Not the nearest to the ball and not kicking: silent.
   w.ball.pos = Vector2D(10.0, 0.0);
   w.teammates.push_back(Player(true, 8, {9.0, 0.0}));

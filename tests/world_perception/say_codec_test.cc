@@ -25,8 +25,34 @@ TEST(SayCodecTest, BallRoundTripWithinHalfAStep) {
     EXPECT_LE(std::fabs(d->ball_pos.y - m.ball_pos.y), kSayBallPosStep / 2 + 1e-9);
     EXPECT_LE(std::fabs(d->ball_vel.x - m.ball_vel.x), kSayBallVelStep / 2 + 1e-9);
     EXPECT_LE(std::fabs(d->ball_vel.y - m.ball_vel.y), kSayBallVelStep / 2 + 1e-9);
-    EXPECT_LE(std::fabs(d->sender_dist - m.sender_dist), kSaySenderDistStep / 2 + 1e-9);
+    // Level 0 is the kicker's: a sender nearer than a quarter step reports half a step.
+    EXPECT_LE(std::fabs(d->sender_dist - std::max(m.sender_dist, kSaySenderDistStep)),
+              kSaySenderDistStep / 2 + 1e-9);
+    EXPECT_FALSE(d->kick);
   }
+}
+
+TEST(SayCodecTest, KickFlagRoundTrips) {
+  SayMessage m;
+  m.ball_pos = {10.0, -5.0};
+  m.ball_vel = {2.0, -1.0};
+  m.sender_dist = 0.0;
+  absl::StatusOr<SayMessage> plain = DecodeSay(EncodeSay(m));
+  ASSERT_TRUE(plain.ok());
+  EXPECT_FALSE(plain->kick);
+  EXPECT_DOUBLE_EQ(plain->sender_dist, kSaySenderDistStep);
+  m.kick = true;
+  m.sender_dist = 3.0;  // ignored for a kick
+  absl::StatusOr<SayMessage> kick = DecodeSay(EncodeSay(m));
+  ASSERT_TRUE(kick.ok());
+  EXPECT_TRUE(kick->kick);
+  EXPECT_DOUBLE_EQ(kick->sender_dist, 0.0);
+  EXPECT_NEAR(kick->ball_vel.x, 2.0, kSayBallVelStep);
+  m.kind = SayMessage::Kind::kPass;
+  m.receiver = 7;
+  absl::StatusOr<SayMessage> pass = DecodeSay(EncodeSay(m));
+  ASSERT_TRUE(pass.ok());
+  EXPECT_TRUE(pass->kick);
 }
 
 TEST(SayCodecTest, PassRoundTripWithinHalfAStep) {

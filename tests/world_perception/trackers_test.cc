@@ -103,6 +103,15 @@ TEST(BallTrackerTest, PredictsWithDecayAndAges) {
   // A heard report is older than our 1-cycle-old estimate: ignored.
   bt.OnHeard({0, 0}, {0, 0}, 1, sp);
   EXPECT_NEAR(bt.state().pos.x, 11.0, 1e-9);
+  // A kick report is not: our estimate predates the kick.
+  {
+    BallTracker kicked = bt;
+    kicked.OnHeard({10.5, 0}, {-2.0, 1.0}, 1, sp, 0.0, /*kick=*/true);
+    EXPECT_NEAR(kicked.state().pos.x, 8.5, 1e-9);
+    EXPECT_NEAR(kicked.state().pos.y, 1.0, 1e-9);
+    EXPECT_NEAR(kicked.state().vel.x, -2.0 * 0.94, 1e-9);
+    EXPECT_EQ(kicked.state().pos_count, 1);
+  }
   for (int i = 0; i < 5; ++i) bt.Predict(sp, true);
   bt.OnHeard({5, 5}, {1, 0}, 1, sp);
   EXPECT_NEAR(bt.state().pos.x, 6.0, 1e-9);

@@ -12,6 +12,7 @@ std::optional<std::string> DecideSay(const DecisionContext& ctx,
   msg.ball_pos = w.ball.pos;
   if (kick) {
     msg.ball_vel = kick->ball_vel_after;
+    msg.kick = true;
     if (kick->receiver > 0) {
       msg.kind = SayMessage::Kind::kPass;
       msg.receiver = kick->receiver;

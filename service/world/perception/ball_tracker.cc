@@ -295,8 +295,8 @@ void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_p
 }
 
 void BallTracker::OnHeard(const Vector2D& pos, const Vector2D& vel, int age, const ServerParam& sp,
-                          double sender_dist) {
-  const int count = std::max(options_.heard_count, age);
+                          double sender_dist, bool kick) {
+  const int count = kick ? std::max(1, age) : std::max(options_.heard_count, age);
   Vector2D p = pos, v = vel;
   for (int i = 0; i < age; ++i) {
     p += v;
@@ -309,7 +309,8 @@ void BallTracker::OnHeard(const Vector2D& pos, const Vector2D& vel, int age, con
     heard_radius_ = options_.heard_radius_base + options_.heard_radius_per_m * sender_dist +
                     options_.heard_radius_per_speed * vel.Length() * std::max(1, age);
   }
-  if (state_.pos_count <= count) return;  // ours is at least as fresh
+  // Ours is at least as fresh (a kick report: ours was seen this cycle).
+  if (kick ? state_.pos_count == 0 : state_.pos_count <= count) return;
   state_.pos = p;
   state_.vel = v;
   samples_.clear();  // re-seeded by our next see

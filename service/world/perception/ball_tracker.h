@@ -127,9 +127,13 @@ class BallTracker {
 
   // A teammate's report (our frame) of the ball `age` steps ago;
   // `sender_dist` is the sender's distance to the ball (< 0: unknown, no
-  // constraint for the next see).
+  // constraint for the next see). `kick`: the sender kicked the ball `age`
+  // steps ago and `vel` is what its kick gave; then any estimate of ours
+  // not seen this cycle (pos_count >= 1) predates the kick and is replaced
+  // (count `age`), where a plain report replaces only an estimate older
+  // than heard_count.
   void OnHeard(const Vector2D& pos, const Vector2D& vel, int age, const ServerParam& sp,
-               double sender_dist = -1.0);
+               double sender_dist = -1.0, bool kick = false);
 
   // Whether this cycle's see was narrowed by a heard report (for tests and
   // diagnosis).

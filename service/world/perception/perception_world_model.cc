@@ -198,7 +198,9 @@ void PerceptionWorldModel::OnHear(const brain::v1::Hear& hear) {
   if (hear.has_teammate()) {
     absl::StatusOr<SayMessage> m = DecodeSay(hear.teammate().message());
     // Said at the previous cycle's decision, heard now: one step old.
-    if (m.ok()) ball_.OnHeard(m->ball_pos, m->ball_vel, 1, params_.server, m->sender_dist);
+    if (m.ok()) {
+      ball_.OnHeard(m->ball_pos, m->ball_vel, 1, params_.server, m->sender_dist, m->kick);
+    }
   }
 }
 

@@ -85,9 +85,11 @@ std::string EncodeSay(const SayMessage& msg) {
     p.Push(Quant(msg.ball_vel.x, kMaxV, kSayBallVelStep), Levels(kMaxV, kSayBallVelStep));
     p.Push(Quant(msg.ball_vel.y, kMaxV, kSayBallVelStep), Levels(kMaxV, kSayBallVelStep));
     const double sd = std::clamp(msg.sender_dist, 0.0, kMaxSenderDist);
-    p.Push(std::min<uint64_t>(static_cast<uint64_t>(std::lround(sd / kSaySenderDistStep)),
-                              kSenderDistLevels - 1),
-           kSenderDistLevels);
+    const uint64_t level =
+        msg.kick ? 0
+                 : std::clamp<uint64_t>(static_cast<uint64_t>(std::lround(sd / kSaySenderDistStep)),
+                                        1, kSenderDistLevels - 1);
+    p.Push(level, kSenderDistLevels);
     out.push_back('b');
     AppendDigits(p.value, kBallDigits, &out);
   } else {
@@ -116,7 +118,9 @@ absl::StatusOr<SayMessage> DecodeSay(std::string_view text) {
       return absl::InvalidArgumentError("say: bad digit");
     }
     m.kind = SayMessage::Kind::kBall;
-    m.sender_dist = static_cast<double>(u.Pop(kSenderDistLevels)) * kSaySenderDistStep;
+    const uint64_t level = u.Pop(kSenderDistLevels);
+    m.kick = level == 0;
+    m.sender_dist = static_cast<double>(level) * kSaySenderDistStep;
     m.ball_vel.y = Dequant(u.Pop(Levels(kMaxV, kSayBallVelStep)), kMaxV, kSayBallVelStep);
     m.ball_vel.x = Dequant(u.Pop(Levels(kMaxV, kSayBallVelStep)), kMaxV, kSayBallVelStep);
     m.ball_pos.y = Dequant(u.Pop(Levels(kMaxY, kSayBallPosStep)), kMaxY, kSayBallPosStep);
@@ -130,6 +134,7 @@ absl::StatusOr<SayMessage> DecodeSay(std::string_view text) {
       return absl::InvalidArgumentError("say: bad digit");
     }
     m.kind = SayMessage::Kind::kPass;
+    m.kick = true;
     m.sender_dist = 1.0;
     m.target.y = Dequant(u.Pop(Levels(kMaxY, kSayPassTargetStep)), kMaxY, kSayPassTargetStep);
     m.target.x = Dequant(u.Pop(Levels(kMaxX, kSayPassTargetStep)), kMaxX, kSayPassTargetStep);

@@ -41,6 +41,11 @@ struct SayMessage {
   // kBall only: the sender's distance to the ball (m); kPass: the kicker,
   // who had the ball within its kickable area (decoded as 1 m).
   double sender_dist = 0.0;
+  // The sender kicked the ball at the cycle it spoke: `ball_vel` is the
+  // velocity its kick gave (kPass: always). A kBall kick message is coded as
+  // sender distance level 0 (other reports use level 1 or more, so a sender
+  // within a quarter step of the ball reports half a step).
+  bool kick = false;
   // kPass only.
   int receiver = 0;
   Vector2D target;
