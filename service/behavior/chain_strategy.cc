@@ -109,6 +109,12 @@ bool ChainStrategy::ShouldIntercept(const DecisionContext& ctx) const {
   const InterceptResult& me = ctx.intercept().self();
   if (!me.reachable()) return false;
   if (ChaserUnum(ctx) == w.self.unum) return true;
+  // The announced receiver of a pass still on its way.
+  if (config_.receiver_chase_cycles > 0 && w.heard_pass.receiver == w.self.unum &&
+      w.cycle >= w.heard_pass.cycle &&
+      w.cycle - w.heard_pass.cycle <= config_.receiver_chase_cycles && ctx.OurCycles() > 0) {
+    return true;
+  }
   // Nobody of ours controls the ball: within chase_tolerance of the fastest
   // teammate, go too when they would get it first or it is in our half.
   int others = InterceptResult::kNever;

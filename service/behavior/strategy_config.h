@@ -95,6 +95,10 @@ struct StrategyConfig {
   // own. Needs the brain's team state (one brain serving the whole team);
   // without it, or off, every player assigns from its own world.
   bool shared_marking = false;
+  // A teammate announced a pass to this player (say codec kPass) at most
+  // this many cycles ago: it intercepts whoever its own world says is
+  // fastest (the kicker knew the pass was for it). 0: off.
+  int receiver_chase_cycles = 0;
 };
 
 }  // namespace ss2d

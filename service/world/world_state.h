@@ -91,6 +91,15 @@ struct WorldState {
 
   // True when the state came from the server's fullstate (ground truth).
   bool from_fullstate = false;
+
+  // The latest pass a teammate announced (say codec kPass): its receiver
+  // (0: none heard yet), target (our frame) and the cycle it was heard.
+  struct HeardPass {
+    int receiver = 0;
+    Vector2D target;
+    int cycle = -1;
+  };
+  HeardPass heard_pass;
 };
 
 // Our-frame <-> server global frame (the right side is rotated by 180 deg).

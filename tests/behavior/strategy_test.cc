@@ -124,5 +124,34 @@ TEST(ChainStrategyTest, DeterministicForTheSameInput) {
   }
 }
 
+TEST(ChainStrategyTest, AnnouncedReceiverGoesForThePass) {
+  // A pass rolls along y = 10 toward +x; teammate 8 stands right on its
+  // path (the fastest by self's world), self (7) is 10 m short of it,
+  // facing the path. The formation keeps 7 off the ball; the heard pass
+  // (receiver 7) sends it to the ball.
+  const MatchParams mp = DefaultParams();
+  WorldState w = PlayOn(7, {20.0, 0.0}, 90.0, {5.0, 10.0}, {2.0, 0.0});
+  w.teammates.push_back(Player(true, 8, {12.0, 10.5}));
+  w.opponents.push_back(Player(false, 5, {40.0, -20.0}, 180.0));
+  StrategyConfig config;
+  config.receiver_chase_cycles = 10;
+  auto without = MakeStrategy("rules", config);
+  const PlayerCommands c0 = without->Decide(w, mp, {}, nullptr);
+  w.heard_pass = {7, {21.0, 10.0}, w.cycle - 1};
+  auto with = MakeStrategy("rules", config);
+  const PlayerCommands c1 = with->Decide(w, mp, {}, nullptr);
+  const DashCmd* dash = std::get_if<DashCmd>(&c1.body);
+  ASSERT_NE(dash, nullptr);
+  EXPECT_GT(dash->power, 50.0);
+  EXPECT_NEAR(dash->direction, 0.0, 1e-9);
+  const DashCmd* dash0 = std::get_if<DashCmd>(&c0.body);
+  EXPECT_TRUE(dash0 == nullptr || dash0->power < 50.0 || std::fabs(dash0->direction) > 1.0)
+      << "without the heard pass self does not chase";
+  // Stale (older than receiver_chase_cycles) or for another player: no effect.
+  w.heard_pass = {7, {21.0, 10.0}, w.cycle - 11};
+  auto stale = MakeStrategy("rules", config);
+  EXPECT_EQ(stale->Decide(w, mp, {}, nullptr).body.index(), c0.body.index());
+}
+
 }  // namespace
 }  // namespace ss2d

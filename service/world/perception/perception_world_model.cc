@@ -200,6 +200,9 @@ void PerceptionWorldModel::OnHear(const brain::v1::Hear& hear) {
     // Said at the previous cycle's decision, heard now: one step old.
     if (m.ok()) {
       ball_.OnHeard(m->ball_pos, m->ball_vel, 1, params_.server, m->sender_dist, m->kick);
+      if (m->kind == SayMessage::Kind::kPass) {
+        state_.heard_pass = {m->receiver, m->target, static_cast<int>(hear.time())};
+      }
     }
   }
 }
