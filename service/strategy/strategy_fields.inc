@@ -83,6 +83,8 @@ SS2D_STRATEGY_FIELD(goalie, after_catch_wait_cycles, goalie.after_catch_wait_cyc
 SS2D_STRATEGY_FIELD(goalie, chase_area_margin, goalie.chase_area_margin)
 SS2D_STRATEGY_FIELD(goalie, arrive_dist, goalie.arrive_dist)
 SS2D_STRATEGY_FIELD(goalie, square_tolerance, goalie.square_tolerance)
+SS2D_STRATEGY_FIELD(goalie, shot_chase_lead, goalie.shot_chase_lead)
+SS2D_STRATEGY_FIELD(goalie, guard_their_ball_point, goalie.guard_their_ball_point)
 SS2D_STRATEGY_FIELD(set_play, wait_cycles, set_play.wait_cycles)
 SS2D_STRATEGY_FIELD(set_play, kick_off_wait_cycles, set_play.kick_off_wait_cycles)
 SS2D_STRATEGY_FIELD(set_play, goalie_wait_cycles, set_play.goalie_wait_cycles)

@@ -160,6 +160,40 @@ TEST_F(GoalieTest, GuardsOnTheBisectorOfThePostsAngle) {
   EXPECT_GT(std::fabs((g - goal).Cross(ball - goal)) / (ball - goal).Length(), 0.3);
 }
 
+TEST_F(GoalieTest, StaysHomeForABallTheirForwardTakesFirst) {
+  // A pass rolls toward our goal; their forward stands on its path 8 m
+  // out of the box and gets it within two cycles; the goalie, at its guard
+  // spot for that forward, would need several.
+  WorldState w = PlayOn(1, {-47.5, 0.0}, 90.0, {-26.0, 0.5}, {-2.2, -0.1});
+  w.opponents.push_back(Player(false, 9, {-30.5, 0.3}, 0.0));
+  GoalieOptions old_options;
+  old_options.shot_chase_lead = 100;
+  GoalieOptions options;
+  options.shot_chase_lead = 0;
+  options.guard_their_ball_point = true;
+  DecisionContext ctx(w, models_);
+  ASSERT_TRUE(Goalie(options).ShotOnGoal(ctx));
+  std::optional<KickReport> kick;
+  // Before: out to the ball (a full dash towards +x).
+  const BodyCmd chase =
+      Goalie(old_options).Decide(ctx, 10, false, planner_, executor_, stamina_, &kick);
+  // Now: it stays where it guards the forward's ball point (body 90 is
+  // square to that line: no dash towards the ball).
+  const BodyCmd stay = Goalie(options).Decide(ctx, 10, false, planner_, executor_, stamina_, &kick);
+  const auto out_dash = [](const BodyCmd& c, double body) {
+    const DashCmd* d = std::get_if<DashCmd>(&c);
+    if (d == nullptr) return 0.0;
+    return d->power * std::cos((body + d->direction) * M_PI / 180.0);
+  };
+  const auto turned_out = [](const BodyCmd& c) {
+    const TurnCmd* t = std::get_if<TurnCmd>(&c);
+    return t != nullptr && std::fabs(AngleDiff(90.0 + t->moment, 0.0)) < 30.0;
+  };
+  EXPECT_TRUE(out_dash(chase, 90.0) > 50.0 || turned_out(chase));
+  EXPECT_LT(out_dash(stay, 90.0), 30.0);
+  EXPECT_FALSE(turned_out(stay));
+}
+
 TEST_F(GoalieTest, StandsSquareToTheBallLineAtTheGuardSpot) {
   const Vector2D ball(-30.0, 10.0);
   const Vector2D spot = goalie_.GuardSpot(ball, mp_.server);

@@ -131,7 +131,8 @@ BodyCmd Goalie::Decide(const DecisionContext& ctx, int elapsed, bool teammate_ki
     const InterceptResult& me = ctx.intercept().self();
     const bool first = me.reachable() && me.cycles <= ctx.intercept().teammate_cycles() &&
                        me.cycles < ctx.TheirCycles() + 2;
-    const bool shot = me.reachable() && ShotOnGoal(ctx);
+    const bool shot = me.reachable() && ShotOnGoal(ctx) &&
+                      me.cycles <= ctx.TheirCycles() + options_.shot_chase_lead;
     if ((first || shot) && InOurPenaltyArea(me.ball_pos, sp, -options_.chase_area_margin)) {
       InterceptSkillOptions io;
       io.max_power = stamina.LimitDashPower(self, ctx.type(), sp, 100.0, RunUrgency::kCritical);
@@ -139,7 +140,16 @@ BodyCmd Goalie::Decide(const DecisionContext& ctx, int elapsed, bool teammate_ki
     }
   }
 
-  const Vector2D spot = GuardSpot(w.ball.pos, sp);
+  Vector2D guarded = w.ball.pos;
+  if (options_.guard_their_ball_point && mode.IsPlayOn() && ctx.TheirCycles() < ctx.OurCycles()) {
+    const InterceptTable& it = ctx.intercept();
+    const int f = it.fastest_opponent();
+    if (f >= 0 && static_cast<size_t>(f) < it.opponents().size() &&
+        it.opponents()[static_cast<size_t>(f)].reachable()) {
+      guarded = it.opponents()[static_cast<size_t>(f)].ball_pos;
+    }
+  }
+  const Vector2D spot = GuardSpot(guarded, sp);
   GoToPointOptions go;
   go.dist_thr = options_.arrive_dist;
   go.omni_dash_dist = 3.0;

@@ -64,6 +64,16 @@ struct GoalieOptions {
   // body is already within this of it (degrees; turning costs a cycle the
   // shot does not give).
   double square_tolerance = 20.0;
+  // Answer a ball on its way into the goal (a shot, or a pass across the
+  // box) by intercepting only when the goalie gets it no later than this
+  // many cycles after their fastest; otherwise an opponent will touch it
+  // first (a lay-off, a trap and shot) and the goalie stays on its guard
+  // spot. A large value: always (the first matches' behaviour, when the
+  // goalie ran out to passes their forwards then shot past it).
+  int shot_chase_lead = 100;
+  // Guard the point where their fastest player gets the ball (when they
+  // get it before us) instead of the ball's current position.
+  bool guard_their_ball_point = false;
 };
 
 class Goalie {
