@@ -151,6 +151,8 @@ BodyCmd ChainStrategy::GoTo(const DecisionContext& ctx, const Vector2D& target, 
   GoToPointOptions go;
   go.dist_thr = dist_thr;
   go.max_power = stamina_.LimitDashPower(self, ctx.type(), ctx.sp(), 100.0, urgency);
+  go.wide_omni_dash_dist = config_.position_omni_dash_dist;
+  go.wide_omni_min_rate = config_.position_omni_min_rate;
   if (auto cmd = GoToPoint(ctx.body(), self, target, go)) return *cmd;
   return TurnTo(ctx.body(), self, ctx.ball().pos);
 }

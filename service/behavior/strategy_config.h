@@ -99,6 +99,11 @@ struct StrategyConfig {
   // this many cycles ago: it intercepts whoever its own world says is
   // fastest (the kicker knew the pass was for it). 0: off.
   int receiver_chase_cycles = 0;
+  // Positioning (formation, marks, support, blocks) dashes obliquely
+  // within this distance when the direction's dash rate is at least
+  // position_omni_min_rate (GoToPointOptions::wide_omni_dash_dist). 0: off.
+  double position_omni_dash_dist = 0.0;
+  double position_omni_min_rate = 0.7;
 };
 
 }  // namespace ss2d

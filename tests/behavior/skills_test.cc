@@ -130,6 +130,40 @@ TEST_F(SkillsTest, GoToPointArrives) {
   EXPECT_LT(w.self.pos.Dist(target), 1.0);
 }
 
+TEST_F(SkillsTest, GoToPointDashesObliquelyToAMovingTargetNearby) {
+  // A target 4 m away, 40 deg off the body, moving sideways 0.3 m a cycle
+  // (a mark spot): the default turns first; with wide omni dashes the
+  // player dashes at once (rate >= 0.7) and is nearer after 8 cycles.
+  const PlayerModel& body = models_.body(0);
+  const auto run = [&](const GoToPointOptions& go, BodyCmd* first) {
+    WorldState w = PlayOn(4, {0.0, 0.0}, 0.0, {30.0, 0.0});
+    Vector2D target = Vector2D(4.0, 0.0).Rotated(40.0);
+    for (int c = 0; c < 8; ++c) {
+      auto cmd = GoToPoint(body, w.self, target, go);
+      if (!cmd) break;
+      if (c == 0) *first = *cmd;
+      testing_util::Step(mp_, *cmd, &w);
+      target += Vector2D(0.0, 0.3);
+    }
+    return w.self.pos.Dist(target);
+  };
+  GoToPointOptions turn_first;
+  turn_first.dist_thr = 0.5;
+  GoToPointOptions omni = turn_first;
+  omni.wide_omni_dash_dist = 6.0;
+  BodyCmd a, b;
+  const double d_turn = run(turn_first, &a);
+  const double d_omni = run(omni, &b);
+  EXPECT_TRUE(std::holds_alternative<TurnCmd>(a));
+  const DashCmd* dash = std::get_if<DashCmd>(&b);
+  ASSERT_NE(dash, nullptr);
+  EXPECT_NEAR(dash->direction, 40.0, 1.0);
+  EXPECT_LT(d_omni, d_turn);
+  // 90 deg off (rate 0.4 < 0.7): still a turn.
+  WorldState w = PlayOn(4, {0.0, 0.0}, 0.0, {30.0, 0.0});
+  EXPECT_TRUE(std::holds_alternative<TurnCmd>(*GoToPoint(body, w.self, {0.0, 4.0}, omni)));
+}
+
 TEST_F(SkillsTest, TurnMomentUsesInertia) {
   WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {30.0, 0.0});
   w.self.vel = Vector2D(0.5, 0.0);

@@ -55,6 +55,11 @@ std::optional<BodyCmd> GoToPoint(const PlayerModel& model, const SelfState& self
     const double dir = model.NormalizeDashDir(diff);
     return BodyCmd{DashCmd{power_for(dist, model.DashDirRate(dir)), dir}};
   }
+  if (dist <= options.wide_omni_dash_dist) {
+    const double dir = model.NormalizeDashDir(diff);
+    const double rate = model.DashDirRate(dir);
+    if (rate >= options.wide_omni_min_rate) return BodyCmd{DashCmd{power_for(dist, rate), dir}};
+  }
   return BodyCmd{TurnToAngle(model, self, rel.Angle())};
 }
 

@@ -33,6 +33,13 @@ struct GoToPointOptions {
   double back_angle = 45.0;
   // The most power to use (the stamina policy lowers it further).
   double max_power = 100.0;
+  // Within this distance (beyond omni_dash_dist), also dash obliquely when
+  // the dash direction's rate (DashDirRate) is at least wide_omni_min_rate
+  // (0.7: within 45 deg of the body or of its back) instead of turning: a
+  // turn is a cycle without progress, and a target that moves (a mark
+  // spot) keeps asking for new turns. 0: off.
+  double wide_omni_dash_dist = 0.0;
+  double wide_omni_min_rate = 0.7;
 };
 
 // The command for this cycle, or nullopt when already there.
