@@ -57,6 +57,8 @@ SS2D_STRATEGY_FIELD(tackle, min_probability_danger, tackle.min_probability_dange
 SS2D_STRATEGY_FIELD(tackle, danger_x, tackle.danger_x)
 SS2D_STRATEGY_FIELD(tackle, opponent_lead, tackle.opponent_lead)
 SS2D_STRATEGY_FIELD(tackle, dir_step, tackle.dir_step)
+SS2D_STRATEGY_FIELD(tackle, reach_weight, tackle.reach_weight)
+SS2D_STRATEGY_FIELD(tackle, reach_cap_cycles, tackle.reach_cap_cycles)
 SS2D_STRATEGY_FIELD(view, narrow_ball_dist, view.narrow_ball_dist)
 SS2D_STRATEGY_FIELD(view, ball_weight, view.ball_weight)
 SS2D_STRATEGY_FIELD(view, opponent_weight, view.opponent_weight)

@@ -187,6 +187,31 @@ TEST_F(SkillsTest, TackleWhenTheOpponentHasTheBall) {
   EXPECT_FALSE(t->foul);
 }
 
+TEST_F(SkillsTest, TackleDirectionByWhoReachesTheBallFirst) {
+  // Their 9 holds the ball in front of self; straight ahead (+x, the
+  // fastest ball toward their goal) their 6 waits 12 m away; our 8 stands
+  // 12 m to the left (+y). By speed alone the tackle goes ahead, to their 6;
+  // scored by reach it goes toward our 8.
+  WorldState w = PlayOn(4, {-20.0, 0.0}, 0.0, {-18.75, 0.0});
+  w.opponents.push_back(Player(false, 9, {-18.2, 0.0}, 180.0));
+  w.opponents.push_back(Player(false, 6, {-7.0, 0.0}, 180.0));
+  w.teammates.push_back(Player(true, 8, {-16.0, 12.0}, -90.0));
+  DecisionContext ctx(w, models_);
+  TackleOptions speed_only;
+  TackleOptions by_reach;
+  by_reach.reach_weight = 0.5;
+  const auto fast = DecideTackle(ctx, speed_only);
+  const auto safe = DecideTackle(ctx, by_reach);
+  ASSERT_TRUE(fast.has_value());
+  ASSERT_TRUE(safe.has_value());
+  const Vector2D a_fast =
+      TackleAccel(mp_.server, w.self.pos, w.self.body, w.ball.pos, fast->direction);
+  const Vector2D a_safe =
+      TackleAccel(mp_.server, w.self.pos, w.self.body, w.ball.pos, safe->direction);
+  EXPECT_LT(std::fabs(a_fast.y), 0.5 * a_fast.x);  // ahead, to their 6
+  EXPECT_GT(a_safe.y, 0.3);                        // to our 8's side
+}
+
 TEST_F(SkillsTest, NoTackleForAFreeBallOrALowProbability) {
   WorldState w = PlayOn(4, {-20.0, 0.0}, 0.0, {-18.75, 0.0});
   DecisionContext free_ball(w, models_);

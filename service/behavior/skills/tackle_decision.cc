@@ -6,6 +6,33 @@
 #include "service/physics/tackle_and_catch.h"
 
 namespace ss2d {
+namespace {
+
+// Their fastest cycles minus our teammates' to the ball leaving with
+// `vel`, from the cycle after the tackle (the tackled player has the ball
+// now; self is frozen for tackle_cycles and left out).
+int ReachMargin(const DecisionContext& ctx, const Vector2D& vel) {
+  const WorldState& w = ctx.world();
+  const InterceptEstimator& est = ctx.models().intercept();
+  const BallKinematics ball{w.ball.pos + vel, vel * ctx.sp().ball_decay};
+  constexpr int kNever = InterceptResult::kNever;
+  int ours = kNever;
+  int theirs = kNever;
+  for (const PlayerState& t : w.teammates) {
+    const InterceptResult r = est.Estimate(ctx.AsInterceptPlayer(t), ball);
+    if (r.reachable()) ours = std::min(ours, r.cycles);
+  }
+  for (const PlayerState& o : w.opponents) {
+    const InterceptResult r = est.Estimate(ctx.AsInterceptPlayer(o), ball);
+    if (r.reachable()) theirs = std::min(theirs, r.cycles);
+  }
+  if (ours == kNever && theirs == kNever) return 0;
+  if (ours == kNever) return -100;
+  if (theirs == kNever) return 100;
+  return theirs - ours;
+}
+
+}  // namespace
 
 std::optional<TackleCmd> DecideTackle(const DecisionContext& ctx, const TackleOptions& options) {
   const WorldState& w = ctx.world();
@@ -33,6 +60,11 @@ std::optional<TackleCmd> DecideTackle(const DecisionContext& ctx, const TackleOp
     const Vector2D to_goal = (goal - w.ball.pos).WithLength(1.0);
     double score = vel.Dot(to_goal);
     if (w.ball.pos.x < options.danger_x) score = vel.x + 0.3 * std::fabs(vel.y);
+    if (options.reach_weight > 0.0) {
+      const int margin = ReachMargin(ctx, vel);
+      score += options.reach_weight *
+               std::clamp(margin, -options.reach_cap_cycles, options.reach_cap_cycles);
+    }
     if (score > best_score) {
       best_score = score;
       best_dir = dir;

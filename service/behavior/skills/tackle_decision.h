@@ -34,6 +34,13 @@ struct TackleOptions {
   int opponent_lead = 1;
   // Direction search step (degrees).
   double dir_step = 10.0;
+  // > 0: score each direction also by who reaches the tackled ball first
+  // (InterceptEstimator for every player seen, self frozen tackle_cycles):
+  // this weight times (their cycles - our cycles), clipped to
+  // +-reach_cap_cycles, is added to the ball-speed score (m/cycle). Our
+  // tackles in our third went to them in 80-95 % of cases. 0: off.
+  double reach_weight = 0.0;
+  int reach_cap_cycles = 5;
 };
 
 std::optional<TackleCmd> DecideTackle(const DecisionContext& ctx,
