@@ -26,6 +26,9 @@ configMapGenerator:
       - strategies/rules_goal_side_marks.textproto
       - strategies/rules_screen.textproto
       - strategies/rules_screen_block.textproto
+      - strategies/rules_receiver.textproto
+      - strategies/rules_keeper.textproto
+      - strategies/rules_tackle_reach.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain
