@@ -28,6 +28,7 @@ configMapGenerator:
       - strategies/rules_screen_block.textproto
       - strategies/rules_receiver.textproto
       - strategies/rules_keeper.textproto
+      - strategies/rules_tackle.textproto
       - strategies/rules_tackle_reach.textproto
 images:
   - name: ss2d-brain
