@@ -74,6 +74,15 @@ int DecisionContext::TeammateCycles(size_t i, double staleness_factor) const {
   return tm[i].cycles + stale;
 }
 
+Vector2D DecisionContext::TheirBallPoint() const {
+  const int f = intercept_.fastest_opponent();
+  if (f >= 0 && static_cast<size_t>(f) < intercept_.opponents().size() &&
+      intercept_.opponents()[static_cast<size_t>(f)].reachable()) {
+    return intercept_.opponents()[static_cast<size_t>(f)].ball_pos;
+  }
+  return world_.ball.pos;
+}
+
 int DecisionContext::OurCycles() const {
   return std::min(intercept_.self_cycles(), intercept_.teammate_cycles());
 }

@@ -54,6 +54,9 @@ class DecisionContext {
   // decided against the fresher picture. kNever stays kNever.
   int TeammateCycles(size_t i, double staleness_factor) const;
   int TheirCycles() const { return intercept_.opponent_cycles(); }
+  // Where their fastest player controls the ball (the ball itself when no
+  // opponent reaches it).
+  Vector2D TheirBallPoint() const;
 
  private:
   const WorldState& world_;

@@ -140,15 +140,10 @@ BodyCmd Goalie::Decide(const DecisionContext& ctx, int elapsed, bool teammate_ki
     }
   }
 
-  Vector2D guarded = w.ball.pos;
-  if (options_.guard_their_ball_point && mode.IsPlayOn() && ctx.TheirCycles() < ctx.OurCycles()) {
-    const InterceptTable& it = ctx.intercept();
-    const int f = it.fastest_opponent();
-    if (f >= 0 && static_cast<size_t>(f) < it.opponents().size() &&
-        it.opponents()[static_cast<size_t>(f)].reachable()) {
-      guarded = it.opponents()[static_cast<size_t>(f)].ball_pos;
-    }
-  }
+  const Vector2D guarded =
+      options_.guard_their_ball_point && mode.IsPlayOn() && ctx.TheirCycles() < ctx.OurCycles()
+          ? ctx.TheirBallPoint()
+          : w.ball.pos;
   const Vector2D spot = GuardSpot(guarded, sp);
   GoToPointOptions go;
   go.dist_thr = options_.arrive_dist;

@@ -4,21 +4,6 @@
 #include <cstddef>
 
 namespace ss2d {
-namespace {
-
-// The opponent's ball point: where their fastest controls the ball (the
-// ball itself when unknown).
-Vector2D TheirBallPoint(const DecisionContext& ctx) {
-  const InterceptTable& it = ctx.intercept();
-  const int f = it.fastest_opponent();
-  if (f >= 0 && static_cast<size_t>(f) < it.opponents().size() &&
-      it.opponents()[static_cast<size_t>(f)].reachable()) {
-    return it.opponents()[static_cast<size_t>(f)].ball_pos;
-  }
-  return ctx.ball().pos;
-}
-
-}  // namespace
 
 PressRole PressPolicy::Role(const DecisionContext& ctx) const {
   const WorldState& w = ctx.world();
@@ -36,7 +21,7 @@ PressRole PressPolicy::Role(const DecisionContext& ctx) const {
   if (faster == 0) return PressRole::kChase;
   if (faster > 1) return PressRole::kNone;
   if (ctx.TheirCycles() >= ctx.OurCycles()) return PressRole::kNone;
-  const Vector2D p = TheirBallPoint(ctx);
+  const Vector2D p = ctx.TheirBallPoint();
   const bool shot_zone =
       p.x >= options_.shot_zone_min_x && std::fabs(p.y) < options_.shot_zone_abs_y;
   if (p.x > options_.block_x || (p.x < options_.min_block_x && !shot_zone)) {
@@ -47,7 +32,7 @@ PressRole PressPolicy::Role(const DecisionContext& ctx) const {
 }
 
 Vector2D PressPolicy::BlockSpot(const DecisionContext& ctx) const {
-  const Vector2D p = TheirBallPoint(ctx);
+  const Vector2D p = ctx.TheirBallPoint();
   const Vector2D goal(-ctx.sp().pitch_length * 0.5, 0.0);
   const Vector2D to_goal = goal - p;
   if (to_goal.Length() <= options_.block_dist) return goal + Vector2D(1.0, 0.0);
