@@ -260,31 +260,44 @@ BodyCmd ChainStrategy::FieldPlayer(const DecisionContext& ctx, const DecisionBud
 
   if (ctx.kickable() && mode.KickAllowed() && !mode.IsTheirSetPlay() && !CooldownActive(w)) {
     if (mode.IsPlayOn() || mode.mode == GameMode::kDropBall) {
+      search_stats_.intent = "on_ball";
       return OnBall(ctx, budget, /*set_play=*/false, kick, look);
     }
     if (mode.IsOurSetPlay()) {
       if (set_play_.ReadyToKick(w, mode_elapsed_)) {
+        search_stats_.intent = "set_play_kick";
         return OnBall(ctx, budget, /*set_play=*/true, kick, look);
       }
+      search_stats_.intent = "set_play_wait";
       return TurnTo(ctx.body(), w.self, Vector2D(ctx.sp().pitch_length * 0.5, 0.0));
     }
   }
 
   if (mode.IsPlayOn() || mode.mode == GameMode::kDropBall) {
-    if (auto cmd = executor_.ContinueDribble(ctx)) return *cmd;
-    if (auto tackle = DecideTackle(ctx, config_.tackle)) return *tackle;
+    if (auto cmd = executor_.ContinueDribble(ctx)) {
+      search_stats_.intent = "dribble";
+      return *cmd;
+    }
+    if (auto tackle = DecideTackle(ctx, config_.tackle)) {
+      search_stats_.intent = "tackle";
+      return *tackle;
+    }
     if (!CooldownActive(w) && ShouldIntercept(ctx)) {
+      search_stats_.intent = "intercept";
       InterceptSkillOptions io;
       io.max_power =
           stamina_.LimitDashPower(w.self, ctx.type(), ctx.sp(), 100.0, RunUrgency::kCritical);
       return InterceptCmd(ctx, io);
     }
     if (press_.Role(ctx) == PressRole::kBlock) {
+      search_stats_.intent = "block";
       return GoTo(ctx, press_.BlockSpot(ctx), config_.block_dist_thr, RunUrgency::kCritical);
     }
+    search_stats_.intent = "position";
     return Position(ctx, phase);
   }
   if (mode.IsOurSetPlay() && !CooldownActive(w) && set_play_.SelfIsTaker(w)) {
+    search_stats_.intent = "set_play_go";
     GoToPointOptions go;
     go.dist_thr = std::max(0.3, ctx.type().kickable_area * 0.5);
     go.max_power =
@@ -292,6 +305,7 @@ BodyCmd ChainStrategy::FieldPlayer(const DecisionContext& ctx, const DecisionBud
     if (auto cmd = GoToPoint(ctx.body(), w.self, w.ball.pos, go)) return *cmd;
     return TurnTo(ctx.body(), w.self, w.ball.pos);
   }
+  search_stats_.intent = "position";
   return Position(ctx, phase);
 }
 
@@ -313,6 +327,7 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
     return cmds;
   }
   if (world.play_mode.AllowsMove()) {
+    if (stats != nullptr) stats->intent = "move";
     const Vector2D spot = formation_.KickOffPosition(self.unum, OurKickOff(world, sp), sp);
     if (self.goalie) {
       cmds.body = MoveCmd{Vector2D(-sp.pitch_length * 0.5 + 2.5, 0.0)};
@@ -333,6 +348,7 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
   }
   if (!self.localized) {
     cmds.body = TurnCmd{kScanMoment};
+    if (stats != nullptr) stats->intent = "localize";
     return cmds;
   }
 
@@ -344,6 +360,7 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
     cmds.body = TurnCmd{std::clamp(config_.ball_search_turn * (1.0 + inertia * speed),
                                    sp.min_moment, sp.max_moment)};
     cmds.turn_neck = std::clamp(-self.neck, sp.min_neck_moment, sp.max_neck_moment);
+    if (stats != nullptr) stats->intent = "ball_search";
     return cmds;
   }
 
@@ -351,6 +368,7 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
   std::optional<KickReport> kick;
   std::vector<LookTarget> look;
   if (self.goalie) {
+    search_stats_.intent = "goalie";
     cmds.body = goalie_.Decide(ctx, mode_elapsed_, ours_touched_last_,
                                planner_ ? *planner_ : rules_, executor_, stamina_, &kick);
   } else {
@@ -363,6 +381,9 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
   cmds.say = DecideSay(ctx, kick, config_.say);
   cmds.change_focus = DecideFocus(ctx, cmds, view_.ChooseWidth(ctx), config_.focus);
   // Only this decision's search (last_action_ may be from an earlier one).
+  search_stats_.self_cycles = ctx.intercept().self_cycles();
+  search_stats_.teammate_cycles = ctx.intercept().teammate_cycles();
+  search_stats_.opponent_cycles = ctx.intercept().opponent_cycles();
   if (stats != nullptr) *stats = search_stats_;
   return cmds;
 }

@@ -33,6 +33,16 @@ struct DecisionStats {
   // Wall time of the on-ball planner (the search) in this decision, in
   // microseconds; 0 when the player did not plan with the ball.
   int64_t search_us = 0;
+  // Which rule chose the body command ("intercept", "position", "tackle",
+  // ...: a static string of the strategy, "" when it does not say), for
+  // the decision trace.
+  const char* intent = "";
+  // The decision's own intercept estimates (its world): self, fastest
+  // teammate, fastest opponent; InterceptResult::kNever when none, -1 when
+  // the strategy does not say.
+  int self_cycles = -1;
+  int teammate_cycles = -1;
+  int opponent_cycles = -1;
 };
 
 class Strategy {

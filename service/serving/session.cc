@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "google/protobuf/util/message_differencer.h"
 #include "service/serving/proto_convert.h"
 
@@ -16,6 +17,41 @@ using SteadyClock = std::chrono::steady_clock;
 
 int64_t Micros(SteadyClock::duration d) {
   return std::chrono::duration_cast<std::chrono::microseconds>(d).count();
+}
+
+// The body command as its server text without parentheses ("dash 100 0").
+std::string BodyText(const BodyCmd& body) {
+  struct Visitor {
+    std::string operator()(std::monostate) const { return ""; }
+    std::string operator()(const DashCmd& c) const {
+      return absl::StrFormat("dash %.1f %.1f", c.power, c.direction);
+    }
+    std::string operator()(const TurnCmd& c) const {
+      return absl::StrFormat("turn %.1f", c.moment);
+    }
+    std::string operator()(const KickCmd& c) const {
+      return absl::StrFormat("kick %.1f %.1f", c.power, c.direction);
+    }
+    std::string operator()(const TackleCmd& c) const {
+      return absl::StrFormat("tackle %.1f%s", c.direction, c.foul ? " on" : "");
+    }
+    std::string operator()(const CatchCmd& c) const {
+      return absl::StrFormat("catch %.1f", c.direction);
+    }
+    std::string operator()(const MoveCmd& c) const {
+      return absl::StrFormat("move %.2f %.2f", c.pos.x, c.pos.y);
+    }
+  };
+  return std::visit(Visitor{}, body);
+}
+
+// The world trace's "decision" member (WorldTraceWriter::Write).
+std::string DecisionTraceJson(const PlayerCommands& commands, const DecisionStats& stats) {
+  return absl::StrFormat(
+      "{\"intent\":\"%s\",\"body\":\"%s\",\"self_cycles\":%d,\"teammate_cycles\":%d,"
+      "\"opponent_cycles\":%d,\"nodes\":%d}",
+      stats.intent != nullptr ? stats.intent : "", BodyText(commands.body), stats.self_cycles,
+      stats.teammate_cycles, stats.opponent_cycles, stats.nodes_expanded);
 }
 
 }  // namespace
@@ -165,9 +201,6 @@ absl::StatusOr<pb::Decision> Session::Decide(uint64_t owner, const pb::DecisionR
   if (request.has_previous_sent()) world_model_->OnCommandsSent(FromProto(request.previous_sent()));
   world_model_->Update(request);
   const SteadyClock::time_point updated = SteadyClock::now();
-  if (trace_.is_open()) {
-    trace_.Write(world_model_->state(), world_model_->ground_truth()).IgnoreError();
-  }
 
   DecisionBudget budget;
   budget.deadline = DecisionDeadline(received, request.deadline_ms(), timing);
@@ -175,6 +208,13 @@ absl::StatusOr<pb::Decision> Session::Decide(uint64_t owner, const pb::DecisionR
   const PlayerCommands commands =
       strategy_->Decide(world_model_->state(), world_model_->params(), budget, &stats);
   const SteadyClock::time_point decided = SteadyClock::now();
+  if (trace_.is_open()) {
+    // After the decision, so the line carries it; the world is unchanged.
+    trace_
+        .Write(world_model_->state(), world_model_->ground_truth(),
+               DecisionTraceJson(commands, stats))
+        .IgnoreError();
+  }
   if (const std::shared_ptr<TeamState> team = this->team()) {
     team->CountDecision(TeamCycle::Of(world_model_->state()));
   }

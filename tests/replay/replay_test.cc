@@ -388,15 +388,24 @@ TEST(ReplayTest, WorldTraceHasOneLinePerDecision) {
   ASSERT_EQ(traces.size(), 1u);
   std::ifstream in(traces.front());
   std::string line;
-  int lines = 0, with_ball = 0;
+  int lines = 0, with_ball = 0, with_body = 0;
   while (std::getline(in, line)) {
     ++lines;
     EXPECT_EQ(line.front(), '{');
     EXPECT_NE(line.find("\"cycle\""), std::string::npos);
     if (line.find("\"ball\"") != std::string::npos) ++with_ball;
+    // Each line carries the decision taken on that world.
+    EXPECT_NE(line.find(",\"decision\":{\"intent\":\""), std::string::npos) << line;
+    if (line.find("\"body\":\"dash ") != std::string::npos ||
+        line.find("\"body\":\"turn ") != std::string::npos ||
+        line.find("\"body\":\"move ") != std::string::npos ||
+        line.find("\"body\":\"kick ") != std::string::npos) {
+      ++with_body;
+    }
   }
   EXPECT_EQ(lines, decisions);
   EXPECT_EQ(with_ball, lines);
+  EXPECT_EQ(with_body, lines);
 }
 
 TEST(ReplayTest, PercentileIsNearestRank) {

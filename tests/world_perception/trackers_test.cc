@@ -355,6 +355,11 @@ TEST(WorldTraceTest, WritesOneLinePerDecision) {
   ASSERT_TRUE(w.Open(::testing::TempDir(), "Us", 3).ok());
   ASSERT_TRUE(w.Write(est, nullptr).ok());
   ASSERT_TRUE(w.Write(est, &truth).ok());
+  ASSERT_TRUE(w.Write(est, nullptr, "{\"intent\":\"position\"}").ok());
+  std::string with_decision;
+  WorldTraceWriter::Format(est, nullptr, &with_decision, "{\"intent\":\"position\"}");
+  EXPECT_NE(with_decision.find("],\"decision\":{\"intent\":\"position\"}}"), std::string::npos)
+      << with_decision;
   const std::string path = w.path();
   w.Close();
   EXPECT_NE(path.find("Us_3.jsonl"), std::string::npos);
@@ -371,7 +376,7 @@ TEST(WorldTraceTest, WritesOneLinePerDecision) {
     truth_seen = truth_seen || line.find("\"truth\":{\"self\"") != std::string::npos;
   }
   std::fclose(f);
-  EXPECT_EQ(lines, 2);
+  EXPECT_EQ(lines, 3);
   EXPECT_TRUE(truth_seen);
   EXPECT_FALSE(WorldTraceWriter().Open("/nonexistent-dir-ss2d", "Us", 3).ok());
 }

@@ -88,8 +88,8 @@ absl::Status WorldTraceWriter::Open(std::string_view dir, std::string_view team,
   return absl::OkStatus();
 }
 
-void WorldTraceWriter::Format(const WorldState& estimate, const WorldState* truth,
-                              std::string* out) {
+void WorldTraceWriter::Format(const WorldState& estimate, const WorldState* truth, std::string* out,
+                              std::string_view decision) {
   out->clear();
   out->append("{\"cycle\":");
   Int(estimate.cycle, out);
@@ -104,12 +104,17 @@ void WorldTraceWriter::Format(const WorldState& estimate, const WorldState* trut
     Members(*truth, out);
     out->push_back('}');
   }
+  if (!decision.empty()) {
+    out->append(",\"decision\":");
+    out->append(decision);
+  }
   out->push_back('}');
 }
 
-absl::Status WorldTraceWriter::Write(const WorldState& estimate, const WorldState* truth) {
+absl::Status WorldTraceWriter::Write(const WorldState& estimate, const WorldState* truth,
+                                     std::string_view decision) {
   if (file_ == nullptr) return absl::FailedPreconditionError("trace not open");
-  Format(estimate, truth, &buffer_);
+  Format(estimate, truth, &buffer_, decision);
   buffer_.push_back('\n');
   if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
     return absl::DataLossError(absl::StrCat("write ", path_));

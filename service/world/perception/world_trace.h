@@ -8,7 +8,8 @@
 //    "self":{"x":..,"y":..,"body":..,"neck":..},
 //    "ball":{"x":..,"y":..,"vx":..,"vy":..,"pos_count":..},
 //    "players":[{"side":"l"|"r","unum":0 if unknown,"x":..,"y":..,"pos_count":..},...],
-//    "truth":{ same "self"/"ball"/"players" members }}   <- only with truth
+//    "truth":{ same "self"/"ball"/"players" members },   <- only with truth
+//    "decision":{"intent":"intercept","body":"dash 100 0",...}}  <- when given
 // One file per player: <dir>/<team>_<unum>.jsonl (the directory must exist).
 //
 // Thread-safety: none; one writer per player. Write formats into a reused
@@ -38,13 +39,17 @@ class WorldTraceWriter {
   bool is_open() const { return file_ != nullptr; }
   const std::string& path() const { return path_; }
 
-  // Appends one line for `estimate`, with `truth` when not null.
-  absl::Status Write(const WorldState& estimate, const WorldState* truth);
+  // Appends one line for `estimate`, with `truth` when not null, and
+  // `decision` (a JSON object's text, e.g. {"intent":"intercept",...}) as
+  // member "decision" when not empty.
+  absl::Status Write(const WorldState& estimate, const WorldState* truth,
+                     std::string_view decision = {});
   absl::Status Flush();
   void Close();
 
   // The JSON line (without the newline) Write would emit; for tests.
-  static void Format(const WorldState& estimate, const WorldState* truth, std::string* out);
+  static void Format(const WorldState& estimate, const WorldState* truth, std::string* out,
+                     std::string_view decision = {});
 
  private:
   std::FILE* file_ = nullptr;
