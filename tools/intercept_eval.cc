@@ -150,6 +150,7 @@ Result Evaluate(const rcg::Log& log, const MatchParams& params, const EvalOption
     std::vector<int> cycles(cur.players.size(), InterceptResult::kNever);
     std::vector<bool> by_tackle(cur.players.size(), false);
     std::vector<double> margin(cur.players.size(), 0.0);
+    std::vector<InterceptPlayer> players(cur.players.size());
     int best = -1;
     double best_d = 0.0;
     for (size_t k = 0; k < cur.players.size(); ++k) {
@@ -161,6 +162,8 @@ Result Evaluate(const rcg::Log& log, const MatchParams& params, const EvalOption
       ip.goalie = p.goalie();
       ip.ours = p.side == 'l';
       if ((p.state & (rcg::kStateTackle | rcg::kStateFoulCharged)) != 0) ip.frozen = 5;
+
+      players[k] = ip;
       const InterceptResult est = estimator.Estimate(ip, ball);
       cycles[k] = est.cycles;
       by_tackle[k] = est.by_tackle;
@@ -175,6 +178,34 @@ Result Evaluate(const rcg::Log& log, const MatchParams& params, const EvalOption
       }
     }
     if (best < 0) continue;
+    // The tackle team's policy: tackle only when the other team would get
+    // the ball first; then its earliest tackle before that cycle wins.
+    if (options.tackle_team_side != 0 &&
+        cur.players[static_cast<size_t>(best)].side != options.tackle_team_side) {
+      const int theirs = cycles[static_cast<size_t>(best)];
+      const double own_x = options.tackle_team_side == 'l' ? cur.ball.x : -cur.ball.x;
+      const double p_need = own_x < options.team_danger_x ? options.team_tackle_probability_danger
+                                                          : options.team_tackle_probability;
+      int tackler = -1;
+      int tackle_cycles = theirs;
+      for (size_t k = 0; k < cur.players.size(); ++k) {
+        const rcg::Player& p = cur.players[k];
+        if (!p.on_field() || p.side != options.tackle_team_side) continue;
+        InterceptPlayer ip = players[k];
+        ip.tackle_probability = p_need;
+        const InterceptResult est = estimator.Estimate(ip, ball);
+        if (est.by_tackle && est.cycles < tackle_cycles &&
+            est.cycles <= options.team_tackle_max_cycles) {
+          tackler = static_cast<int>(k);
+          tackle_cycles = est.cycles;
+        }
+      }
+      if (tackler >= 0) {
+        best = tackler;
+        cycles[static_cast<size_t>(best)] = tackle_cycles;
+        by_tackle[static_cast<size_t>(best)] = true;
+      }
+    }
     const rcg::Player& bp = cur.players[static_cast<size_t>(best)];
     e.predicted_side = bp.side;
     e.predicted_unum = bp.unum;

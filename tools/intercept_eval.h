@@ -50,6 +50,19 @@ struct EvalOptions {
   // margin first) instead of the current distance to the ball.
   bool tie_by_margin = false;
   InterceptEstimator::Options estimator;
+  // The tackle policy of one team, when known (ours: TackleOptions): its
+  // players also reach the ball by a tackle with at least this success
+  // probability (InterceptPlayer::tackle_probability), or
+  // tackle_probability_danger when the ball is nearer its own goal than
+  // danger_x (in that team's frame, own goal at -x). Off when team_side
+  // is 0.
+  char tackle_team_side = 0;
+  double team_tackle_probability = 0.7;
+  double team_tackle_probability_danger = 0.35;
+  double team_danger_x = -30.0;
+  // ... only within this many cycles (the policy tackles the ball where it
+  // is; it does not run to tackle).
+  int team_tackle_max_cycles = 0;
 };
 
 // How the actual first player got the ball.

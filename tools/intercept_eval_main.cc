@@ -3,7 +3,10 @@
 // against a match's .rcg. --legacy: the first version's kicker attribution
 // (any risen counter); --tackle P: a tackle with success probability >= P
 // counts as reaching the ball; --angled: angled dashes without a turn;
-// --tie-margin: equal predictions broken by the estimate's margin.
+// --tie-margin: equal predictions broken by the estimate's margin;
+// --team-tackle SIDE,P,PDANGER: that team's players (ours: l) also reach
+// the ball by a tackle of success >= P (>= PDANGER nearer their goal than
+// x -30), as its known tackle policy does.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -24,6 +27,18 @@ int main(int argc, char** argv) {
       options.legacy_attribution = true;
     } else if (a == "--tie-margin") {
       options.tie_by_margin = true;
+    } else if (a == "--team-tackle" && i + 1 < argc) {
+      // SIDE,P,PDANGER: e.g. l,0.7,0.35 (ours, TackleOptions' defaults).
+      char side = 0;
+      double p = 0.0, pd = 0.0;
+      char tail = 0;
+      bad = bad || std::sscanf(argv[++i], "%c,%lf,%lf%c", &side, &p, &pd, &tail) != 3 ||
+            (side != 'l' && side != 'r') || !(p >= 0.0 && p < 1.0) || !(pd >= 0.0 && pd < 1.0);
+      options.tackle_team_side = side;
+      options.team_tackle_probability = p;
+      options.team_tackle_probability_danger = pd;
+    } else if (a == "--team-tackle-cycles" && i + 1 < argc) {
+      options.team_tackle_max_cycles = std::atoi(argv[++i]);
     } else if (a == "--angled") {
       options.estimator.allow_angled_dash = true;
     } else if (a == "--tackle" && i + 1 < argc) {
@@ -42,7 +57,8 @@ int main(int argc, char** argv) {
   if (rcg.empty() || bad) {
     std::fprintf(
         stderr,
-        "usage: %s RCG [--misses] [--legacy] [--tackle P(0..1)] [--angled] [--tie-margin]\n",
+        "usage: %s RCG [--misses] [--legacy] [--tackle P(0..1)] [--team-tackle SIDE,P,PDANGER] "
+        "[--angled] [--tie-margin]\n",
         argv[0]);
     return 2;
   }

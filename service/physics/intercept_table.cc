@@ -121,7 +121,8 @@ InterceptResult InterceptEstimator::Estimate(const InterceptPlayer& player,
   // sideways): the largest x offset of the ball at lateral offset |y|
   // (negative: out of reach), and the largest |y|. Control: a circle of
   // radius r. Tackle: (x/L)^e + (y/W)^e <= 1 - p with the ball ahead.
-  const double tackle_p = options_.tackle_probability;
+  const double tackle_p =
+      player.tackle_probability >= 0.0 ? player.tackle_probability : options_.tackle_probability;
   const double tackle_e = sp_.tackle_exponent;
   const double tackle_budget = 1.0 - tackle_p;
   const double tackle_w = sp_.tackle_width * std::pow(std::max(0.0, tackle_budget), 1.0 / tackle_e);

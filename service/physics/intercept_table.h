@@ -65,6 +65,10 @@ struct InterceptPlayer {
   double effort = 0.0;
   // Cycles during which the player cannot turn or dash (tackle, foul).
   int frozen = 0;
+  // >= 0: this player's least tackle success probability that counts as
+  // reaching the ball, instead of Options::tackle_probability (a team
+  // whose tackle policy is known -- ours -- tackles, the other may not).
+  double tackle_probability = -1.0;
 };
 
 class InterceptTable {

@@ -114,6 +114,36 @@ TEST_F(SkillsTest, InterceptGoesToThePredictedPointAndGetsTheBall) {
   EXPECT_TRUE(got) << "estimate " << est.cycles << " cycles";
 }
 
+// With angled dashes allowed the estimate may reach a ball passing beside
+// the player without a turn; the skill then dashes at that angle (not
+// straight ahead) and gets the ball as estimated.
+TEST_F(SkillsTest, InterceptFollowsAnAngledDashEstimate) {
+  SkillModelOptions o;
+  o.intercept.allow_angled_dash = true;
+  SkillModels angled(mp_, o);
+  // Facing +x; the ball passes 1.5 m to the left at 1 m/cycle: a turn
+  // would come too late.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {-1.0, 1.5}, {1.0, 0.0});
+  DecisionContext first(w, angled);
+  const InterceptResult est = first.intercept().self();
+  ASSERT_TRUE(est.reachable());
+  ASSERT_EQ(est.turn_cycles, 0);
+  ASSERT_GT(std::fabs(est.dash_dir), 5.0) << "expected an angled dash";
+  const BodyCmd cmd = InterceptCmd(first, {});
+  ASSERT_TRUE(std::holds_alternative<DashCmd>(cmd));
+  EXPECT_NEAR(std::get<DashCmd>(cmd).direction, est.dash_dir, 1e-9);
+  bool got = false;
+  for (int c = 0; c <= est.cycles + 1 && !got; ++c) {
+    DecisionContext ctx(w, angled);
+    if (ctx.kickable()) {
+      got = true;
+      break;
+    }
+    testing_util::Step(mp_, InterceptCmd(ctx, {}), &w);
+  }
+  EXPECT_TRUE(got) << "estimate " << est.cycles << " cycles";
+}
+
 TEST_F(SkillsTest, GoToPointArrives) {
   WorldState w = PlayOn(7, {0.0, 0.0}, 90.0, {30.0, 0.0});
   const Vector2D target(10.0, -6.0);

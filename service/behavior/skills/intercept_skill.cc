@@ -49,7 +49,9 @@ BodyCmd InterceptCmd(const DecisionContext& ctx, const InterceptSkillOptions& op
   // Dash: just enough to be at the control radius of the point when the
   // estimate has a single dash left; full power otherwise.
   const double r_ctrl = std::max(0.0, ctx.type().kickable_area - 0.3);
-  const double dir = r.back_dash ? 180.0 : 0.0;
+  // The estimate's dash direction: forward, backward, or at an angle to the
+  // body without turning (InterceptEstimator::Options::allow_angled_dash).
+  const double dir = r.back_dash ? 180.0 : r.dash_dir;
   const double rate = model.DashDirRate(dir);
   const double per_power = ctx.type().dash_power_rate * std::max(self.effort, 1e-3) * rate;
   double power = options.max_power;

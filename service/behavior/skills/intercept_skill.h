@@ -1,8 +1,9 @@
 // InterceptSkill: run to where self first controls the moving ball, as the
 // InterceptEstimator predicts it (the same turn-then-dash model, so the
 // command follows the estimate: turn while the estimate needs turns, then
-// dash -- forward, or backward for a back-dash intercept -- with just the
-// power the remaining distance needs).
+// dash -- forward, backward for a back-dash intercept, or at the estimate's
+// angle to the body when it found an angled dash without a turn -- with
+// just the power the remaining distance needs).
 //
 // Pure function of the context; thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_SKILLS_INTERCEPT_SKILL_H_
