@@ -15,6 +15,8 @@
 #   FULLSTATE=1                             send our side fullstate (ground truth)
 #   AGENT_ARGS="..."                        extra ss2d-agent flags (after --)
 #   BRAIN_ARGS="..."                        extra ss2d-brain flags
+#   WORLD_TRACE=1                           the brain writes its world-model and decision
+#                                           trace to OUT/trace (one .jsonl per player)
 #   KILL_BRAIN_AT=1000 RESTART_AFTER=5      kill the brain at that cycle, restart it after N s
 #   SERVER_ARGS="..."                       extra server::... settings
 #   OURS="/path/to/other/start.sh"          play our side with that start script instead
@@ -64,6 +66,10 @@ GROUPS_STARTED+=("$server")
 sleep 1
 
 BRAIN_PORT=${BRAIN_PORT:-$((PORT + 4000))}
+if [[ -n "${WORLD_TRACE:-}" ]]; then
+  mkdir -p "$OUT/trace"
+  BRAIN_ARGS="${BRAIN_ARGS:-} --world_trace $OUT/trace"
+fi
 start_brain() {
   # shellcheck disable=SC2086
   (exec setsid "$BIN/ss2d-brain" --listen "127.0.0.1:$BRAIN_PORT" ${BRAIN_ARGS:-} \
