@@ -23,6 +23,8 @@
 
 ABSL_FLAG(std::string, listen, "127.0.0.1:50051", "host:port to serve on; port 0 picks a free one");
 ABSL_FLAG(int, workers, 0, "decision worker threads; 0 = one per hardware thread");
+ABSL_FLAG(bool, inline_decisions, false,
+          "decide on the gRPC thread that read the request (no hand-off to the workers)");
 ABSL_FLAG(int, max_sessions, 1024, "most player sessions alive at once");
 ABSL_FLAG(int64_t, max_streams, 4096, "most streams open at once (with or without a session)");
 ABSL_FLAG(int, max_message_bytes, 4 * 1024 * 1024,
@@ -80,6 +82,7 @@ int main(int argc, char** argv) {
       static_cast<size_t>(std::max(1, absl::GetFlag(FLAGS_max_sessions)));
   options.registry.idle_timeout = absl::GetFlag(FLAGS_idle_timeout);
   options.service.max_open_streams = absl::GetFlag(FLAGS_max_streams);
+  options.service.inline_decisions = absl::GetFlag(FLAGS_inline_decisions);
   options.service.timing.max_budget = absl::GetFlag(FLAGS_max_decision_time);
   options.admin.token = ss2d::serving::AdminTokenFrom(absl::GetFlag(FLAGS_admin_token));
   options.tls_cert_file = absl::GetFlag(FLAGS_tls_cert);

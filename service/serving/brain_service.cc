@@ -230,7 +230,13 @@ class BrainService::Stream final
       }
       if (start_write) StartWrite(&write_buffer_);
       if (start_read) StartRead(&read_buffer_);
-      if (schedule) service_->executor_->Submit([this] { RunNext(); });
+      if (schedule) {
+        if (service_->options_.inline_decisions) {
+          RunNext();  // its own Pump sees pumping_ and asks us to repump
+        } else {
+          service_->executor_->Submit([this] { RunNext(); });
+        }
+      }
       if (finish.has_value()) {
         if (!finish->ok()) {
           CountError(*finish);
@@ -249,7 +255,8 @@ class BrainService::Stream final
     Unref();
   }
 
-  // On the executor: handles the oldest queued message.
+  // On the executor (or inline, Options::inline_decisions): handles the
+  // oldest queued message.
   void RunNext() {
     std::optional<Queued> next;
     std::optional<SessionRegistry::Attached> attached;

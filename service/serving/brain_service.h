@@ -64,6 +64,11 @@ class BrainService final : public brain::v1::PlayerSession::CallbackService {
     // One stderr line per stream that ends with an error (peer, session,
     // code, reason).
     bool log_stream_errors = true;
+    // Run each decision on the gRPC callback thread that read its request
+    // instead of handing it to the Executor: one thread wake-up fewer per
+    // decision (lower latency on a loaded machine), at the cost of
+    // occupying a gRPC thread for the decision's duration.
+    bool inline_decisions = false;
   };
 
   // `metrics` may be null (then decisions are not profiled), and so may

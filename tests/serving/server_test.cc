@@ -430,6 +430,47 @@ TEST_F(BrainServerTest, ManySessionsFromTwoMatchesAreAllAnswered) {
   EXPECT_EQ(counters_.world_models_made.load(), 44);
 }
 
+// --inline_decisions: decisions run on the gRPC thread that read them; a
+// team's streams are still all answered, each in order, pipelined too.
+TEST_F(BrainServerTest, InlineDecisionsAreAnsweredInOrder) {
+  ServerOptions options;
+  options.service.inline_decisions = true;
+  StartServer(options);
+  std::vector<std::thread> players;
+  std::atomic<int> answered{0};
+  std::atomic<int> failures{0};
+  for (int unum = 1; unum <= 11; ++unum) {
+    players.emplace_back([&, unum] {
+      PlayerClient client(channel_);
+      if (!client.Hello(MakeHello("inline", "Left", unum)).has_value()) {
+        failures.fetch_add(1);
+        return;
+      }
+      for (int i = 1; i <= 10; ++i) {
+        if (!client.SendDecision(PlayerClient::Request(static_cast<uint64_t>(i), i))) {
+          failures.fetch_add(1);
+          return;
+        }
+      }
+      for (int i = 1; i <= 10; ++i) {
+        std::optional<pb::BrainMessage> reply = client.Read();
+        if (!reply.has_value() || !reply->has_decision() ||
+            reply->decision().sequence() != static_cast<uint64_t>(i) ||
+            reply->decision().commands().body().dash().power() != i) {
+          failures.fetch_add(1);
+          return;
+        }
+        answered.fetch_add(1);
+      }
+      if (!client.Close().ok()) failures.fetch_add(1);
+    });
+  }
+  for (std::thread& player : players) player.join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_EQ(answered.load(), 110);
+  EXPECT_EQ(counters_.decides.load(), 110);
+}
+
 TEST_F(BrainServerTest, StuckDecisionDoesNotStallOtherStreams) {
   absl::Notification& entered = gate_entered_;
   absl::Notification& release = gate_release_;
