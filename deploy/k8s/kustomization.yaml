@@ -30,6 +30,7 @@ configMapGenerator:
       - strategies/rules_keeper.textproto
       - strategies/rules_tackle.textproto
       - strategies/rules_tackle_reach.textproto
+      - strategies/rules_near_chase.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain

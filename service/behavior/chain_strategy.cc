@@ -109,6 +109,11 @@ bool ChainStrategy::ShouldIntercept(const DecisionContext& ctx) const {
   const InterceptResult& me = ctx.intercept().self();
   if (!me.reachable()) return false;
   if (ChaserUnum(ctx) == w.self.unum) return true;
+  // Near the ball: go whoever else is faster (unless one of us has it).
+  if (config_.chase_near_cycles > 0 && me.cycles <= config_.chase_near_cycles &&
+      ctx.intercept().teammate_cycles() > 0) {
+    return true;
+  }
   // The announced receiver of a pass still on its way.
   if (config_.receiver_chase_cycles > 0 && w.heard_pass.receiver == w.self.unum &&
       w.cycle >= w.heard_pass.cycle &&

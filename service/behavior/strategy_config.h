@@ -104,6 +104,10 @@ struct StrategyConfig {
   // position_omni_min_rate (GoToPointOptions::wide_omni_dash_dist). 0: off.
   double position_omni_dash_dist = 0.0;
   double position_omni_min_rate = 0.7;
+  // A player who reaches the free ball within this many cycles chases it
+  // whoever else is faster (helios-base Bhv_BasicMove: self_min <= 3), so a
+  // loose ball near several of us gets more than one. 0: off.
+  int chase_near_cycles = 0;
 };
 
 }  // namespace ss2d

@@ -153,5 +153,31 @@ TEST(ChainStrategyTest, AnnouncedReceiverGoesForThePass) {
   EXPECT_EQ(stale->Decide(w, mp, {}, nullptr).body.index(), c0.body.index());
 }
 
+TEST(ChainStrategyTest, NearBallChaserGoesTooWhenOptionSet) {
+  // A still ball at (10, 0) in their half; teammate 8 is 1.5 m from it
+  // (the fastest), self 2.6 m (within 3 cycles). By default only 8 goes;
+  // with team.chase_near_cycles 3 self goes too (DecisionStats::intent).
+  const MatchParams mp = DefaultParams();
+  WorldState w = PlayOn(7, {12.6, 0.0}, 180.0, {10.0, 0.0}, {0.0, 0.0});
+  w.teammates.push_back(Player(true, 8, {8.5, 0.0}, 0.0));
+  w.opponents.push_back(Player(false, 5, {40.0, -20.0}, 180.0));
+  DecisionStats stats;
+  auto plain = MakeStrategy("rules");
+  plain->Decide(w, mp, {}, &stats);
+  EXPECT_STRNE(stats.intent, "intercept");
+  ASSERT_GT(stats.self_cycles, stats.teammate_cycles);
+  ASSERT_LE(stats.self_cycles, 3);
+  StrategyConfig config;
+  config.chase_near_cycles = 3;
+  auto near = MakeStrategy("rules", config);
+  near->Decide(w, mp, {}, &stats);
+  EXPECT_STREQ(stats.intent, "intercept");
+  // Farther than that: not.
+  config.chase_near_cycles = stats.self_cycles - 1;
+  auto short_reach = MakeStrategy("rules", config);
+  short_reach->Decide(w, mp, {}, &stats);
+  EXPECT_STRNE(stats.intent, "intercept");
+}
+
 }  // namespace
 }  // namespace ss2d
