@@ -283,7 +283,7 @@ Result Evaluate(const rcg::Log& log, const MatchParams& params, const EvalOption
   return r;
 }
 
-std::string ResultText(const Result& r, bool list_misses) {
+std::string ResultText(const Result& r, bool list_misses, bool list_all) {
   std::string out;
   const double n = static_cast<double>(r.events.size());
   const auto pct = [n](int k) { return n > 0 ? 100.0 * k / n : 0.0; };
@@ -308,15 +308,18 @@ std::string ResultText(const Result& r, bool list_misses) {
                         r.miss_model_slow, r.miss_slow_by_touch[0], r.miss_slow_by_touch[1],
                         r.miss_slow_by_touch[2], r.miss_slow_by_touch[3], r.miss_tie,
                         r.miss_not_taken, r.miss_not_taken_ours);
-  if (list_misses) {
+  if (list_misses || list_all) {
     for (const Event& e : r.events) {
       const bool slow = e.actual_predicted_cycles > e.actual_cycles;
-      if (e.correct() && !slow) continue;
+      if (e.correct() && !slow && !list_all) continue;
       absl::StrAppendFormat(&out,
                             "  %s t=%d kicker %c%d: predicted %c%d in %d%s (tied %d), actual %c%d "
                             "in %d (predicted %d) by %s at %.2f m\n",
-                            e.correct() ? "slow" : "miss", e.cycle, e.kicker_side, e.kicker_unum,
-                            e.predicted_side, e.predicted_unum, e.predicted_cycles,
+                            !e.correct() ? "miss"
+                            : slow       ? "slow"
+                                         : "hit",
+                            e.cycle, e.kicker_side, e.kicker_unum, e.predicted_side,
+                            e.predicted_unum, e.predicted_cycles,
                             e.predicted_by_tackle ? " by tackle" : "", e.tied, e.actual_side,
                             e.actual_unum, e.actual_cycles, e.actual_predicted_cycles,
                             TouchName(e.touch), e.touch_dist);

@@ -122,7 +122,9 @@ inline Result Evaluate(const rcg::Log& log, const MatchParams& params, int horiz
   return Evaluate(log, params, o);
 }
 
-std::string ResultText(const Result& r, bool list_misses);
+// With `list_misses` one line per miss (and per slow estimate); with
+// `list_all` one line per scored event ("hit" for the right ones).
+std::string ResultText(const Result& r, bool list_misses, bool list_all = false);
 
 }  // namespace intercept_eval
 }  // namespace ss2d

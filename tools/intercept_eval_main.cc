@@ -1,4 +1,5 @@
-// ss2d-intercept-eval RCG [--misses] [--legacy] [--tackle P] [--angled]:
+// ss2d-intercept-eval RCG [--misses] [--events] [--legacy] [--tackle P] [--angled]:
+// (--events: one line per scored event, hit / miss / slow)
 // scores InterceptEstimator's predicted first player to a free ball
 // against a match's .rcg. --legacy: the first version's kicker attribution
 // (any risen counter); --tackle P: a tackle with success probability >= P
@@ -17,12 +18,15 @@
 int main(int argc, char** argv) {
   std::string rcg;
   bool misses = false;
+  bool all_events = false;
   ss2d::intercept_eval::EvalOptions options;
   bool bad = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--misses") {
       misses = true;
+    } else if (a == "--events") {
+      all_events = true;
     } else if (a == "--legacy") {
       options.legacy_attribution = true;
     } else if (a == "--tie-margin") {
@@ -55,11 +59,11 @@ int main(int argc, char** argv) {
     }
   }
   if (rcg.empty() || bad) {
-    std::fprintf(
-        stderr,
-        "usage: %s RCG [--misses] [--legacy] [--tackle P(0..1)] [--team-tackle SIDE,P,PDANGER] "
-        "[--angled] [--tie-margin]\n",
-        argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s RCG [--misses] [--events] [--legacy] [--tackle P(0..1)] [--team-tackle "
+                 "SIDE,P,PDANGER] "
+                 "[--angled] [--tie-margin]\n",
+                 argv[0]);
     return 2;
   }
   absl::StatusOr<ss2d::rcg::Log> log = ss2d::rcg::ReadRcgFile(rcg);
@@ -71,6 +75,6 @@ int main(int argc, char** argv) {
   std::printf("%s vs %s, %zu shows, %zu player types\n", log->left_team.c_str(),
               log->right_team.c_str(), log->shows.size(), log->player_types.size());
   const ss2d::intercept_eval::Result r = ss2d::intercept_eval::Evaluate(*log, params, options);
-  std::fputs(ss2d::intercept_eval::ResultText(r, misses).c_str(), stdout);
+  std::fputs(ss2d::intercept_eval::ResultText(r, misses, all_events).c_str(), stdout);
   return 0;
 }

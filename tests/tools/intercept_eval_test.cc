@@ -68,6 +68,12 @@ TEST(InterceptEvalTest, KnownTeamTacklePolicyPredictsTheTackler) {
   ASSERT_EQ(b.events.size(), 1u);
   EXPECT_EQ(b.correct, 1);
   EXPECT_TRUE(b.events[0].predicted_by_tackle);
+  // --misses lists only a's miss; --events lists b's hit too.
+  EXPECT_NE(ResultText(a, true).find("  miss t=101 kicker r10: predicted r9"), std::string::npos);
+  EXPECT_EQ(ResultText(b, true).find(" t=101 "), std::string::npos);
+  EXPECT_NE(ResultText(b, false, true).find("  hit t=101 kicker r10: predicted l4"),
+            std::string::npos)
+      << ResultText(b, false, true);
 
   // Above the tackle's success probability, or the other team's policy:
   // still r9.
