@@ -290,6 +290,7 @@ BodyCmd ChainStrategy::FieldPlayer(const DecisionContext& ctx, const DecisionBud
     if (!CooldownActive(w) && ShouldIntercept(ctx)) {
       search_stats_.intent = "intercept";
       InterceptSkillOptions io;
+      io.small_turn_dash_angle = config_.intercept_small_turn_dash_angle;
       io.max_power =
           stamina_.LimitDashPower(w.self, ctx.type(), ctx.sp(), 100.0, RunUrgency::kCritical);
       return InterceptCmd(ctx, io);

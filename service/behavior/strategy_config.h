@@ -108,6 +108,9 @@ struct StrategyConfig {
   // whoever else is faster (helios-base Bhv_BasicMove: self_min <= 3), so a
   // loose ball near several of us gets more than one. 0: off.
   int chase_near_cycles = 0;
+  // InterceptSkillOptions::small_turn_dash_angle for the intercept runs
+  // (degrees). 0: off.
+  double intercept_small_turn_dash_angle = 0.0;
 };
 
 }  // namespace ss2d

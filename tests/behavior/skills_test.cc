@@ -144,6 +144,27 @@ TEST_F(SkillsTest, InterceptFollowsAnAngledDashEstimate) {
   EXPECT_TRUE(got) << "estimate " << est.cycles << " cycles";
 }
 
+// InterceptSkillOptions::small_turn_dash_angle: a small turn the estimate
+// asks for becomes an angled dash; larger ones stay turns.
+TEST_F(SkillsTest, InterceptDashesAtASmallAngleInsteadOfTurning) {
+  // Facing +x; a slow ball 10 m away, 10 degrees to the left.
+  const Vector2D ball = Vector2D::Polar(10.0, 10.0);
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, ball, {0.1, 0.0});
+  DecisionContext ctx(w, models_);
+  ASSERT_GT(ctx.intercept().self().turn_cycles, 0);
+  EXPECT_TRUE(std::holds_alternative<TurnCmd>(InterceptCmd(ctx, {})));
+  InterceptSkillOptions o;
+  o.small_turn_dash_angle = 15.0;
+  const BodyCmd cmd = InterceptCmd(ctx, o);
+  ASSERT_TRUE(std::holds_alternative<DashCmd>(cmd));
+  EXPECT_NEAR(std::get<DashCmd>(cmd).direction, 10.0, 2.0);
+  EXPECT_DOUBLE_EQ(std::get<DashCmd>(cmd).power, o.max_power);
+  // 30 degrees off: still a turn.
+  WorldState w30 = PlayOn(7, {0.0, 0.0}, 0.0, Vector2D::Polar(10.0, 30.0), {0.0, 0.0});
+  DecisionContext ctx30(w30, models_);
+  EXPECT_TRUE(std::holds_alternative<TurnCmd>(InterceptCmd(ctx30, o)));
+}
+
 TEST_F(SkillsTest, GoToPointArrives) {
   WorldState w = PlayOn(7, {0.0, 0.0}, 90.0, {30.0, 0.0});
   const Vector2D target(10.0, -6.0);

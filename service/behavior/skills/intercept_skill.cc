@@ -37,6 +37,12 @@ BodyCmd InterceptCmd(const DecisionContext& ctx, const InterceptSkillOptions& op
   const Vector2D rel = target - next;
   if (r.turn_cycles > 0) {
     const double face = r.back_dash ? rel.Angle() + 180.0 : rel.Angle();
+    const double off = AngleDiff(face, self.body);
+    if (!r.back_dash && options.small_turn_dash_angle > 0.0 &&
+        std::fabs(off) <= options.small_turn_dash_angle &&
+        rel.Length() > ctx.type().kickable_area) {
+      return DashCmd{options.max_power, off};
+    }
     return TurnToAngle(model, self, face);
   }
   if (r.dash_cycles == 0) {

@@ -20,6 +20,11 @@ struct InterceptSkillOptions {
   // When the ball comes to self without any dash, face this far ahead of
   // the ball's path toward the opponent goal (turning costs nothing then).
   bool face_goal_while_waiting = true;
+  // When the estimate asks for a turn smaller than this (degrees) toward a
+  // point farther than the kickable area, dash at that angle instead (the
+  // dash loses a little of its rate; a turn loses the whole cycle, and a
+  // noisy estimate often asks for a second one). 0: off.
+  double small_turn_dash_angle = 0.0;
 };
 
 // The body command for this cycle. When the estimate finds no intercept
