@@ -50,12 +50,12 @@ struct EvalOptions {
   // margin first) instead of the current distance to the ball.
   bool tie_by_margin = false;
   InterceptEstimator::Options estimator;
-  // The tackle policy of one team, when known (ours: TackleOptions): its
-  // players also reach the ball by a tackle with at least this success
-  // probability (InterceptPlayer::tackle_probability), or
-  // tackle_probability_danger when the ball is nearer its own goal than
-  // danger_x (in that team's frame, own goal at -x). Off when team_side
-  // is 0.
+  // The tackle policy of one team ('l' / 'r'; 0: off), when known (ours:
+  // TackleOptions, whose defaults these are): when the other team would be
+  // first, its players also reach the ball by a tackle with success at least
+  // team_tackle_probability (InterceptPlayer::tackle_probability), or
+  // team_tackle_probability_danger when the ball is nearer that team's goal
+  // than team_danger_x (its frame, own goal at -x).
   char tackle_team_side = 0;
   double team_tackle_probability = 0.7;
   double team_tackle_probability_danger = 0.35;

@@ -42,7 +42,10 @@ int main(int argc, char** argv) {
       options.team_tackle_probability = p;
       options.team_tackle_probability_danger = pd;
     } else if (a == "--team-tackle-cycles" && i + 1 < argc) {
-      options.team_tackle_max_cycles = std::atoi(argv[++i]);
+      char* end = nullptr;
+      const long n = std::strtol(argv[++i], &end, 10);
+      bad = bad || end == nullptr || *end != '\0' || n < 0 || n > 100;
+      options.team_tackle_max_cycles = static_cast<int>(n);
     } else if (a == "--angled") {
       options.estimator.allow_angled_dash = true;
     } else if (a == "--tackle" && i + 1 < argc) {
@@ -61,8 +64,7 @@ int main(int argc, char** argv) {
   if (rcg.empty() || bad) {
     std::fprintf(stderr,
                  "usage: %s RCG [--misses] [--events] [--legacy] [--tackle P(0..1)] [--team-tackle "
-                 "SIDE,P,PDANGER] "
-                 "[--angled] [--tie-margin]\n",
+                 "SIDE,P,PDANGER [--team-tackle-cycles N]] [--angled] [--tie-margin]\n",
                  argv[0]);
     return 2;
   }

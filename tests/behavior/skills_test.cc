@@ -30,6 +30,17 @@ using testing_util::PlayOn;
 
 class SkillsTest : public ::testing::Test {
  protected:
+  // Runs InterceptCmd closed loop from `w` with `models`: whether self
+  // controls the ball within `max_cycles`.
+  bool InterceptGetsTheBall(WorldState w, const SkillModels& models, int max_cycles) const {
+    for (int c = 0; c <= max_cycles; ++c) {
+      DecisionContext ctx(w, models);
+      if (ctx.kickable()) return true;
+      testing_util::Step(mp_, InterceptCmd(ctx, {}), &w);
+    }
+    return false;
+  }
+
   MatchParams mp_ = DefaultParams();
   SkillModels models_{mp_};
 };
@@ -102,16 +113,8 @@ TEST_F(SkillsTest, InterceptGoesToThePredictedPointAndGetsTheBall) {
   EXPECT_TRUE(std::holds_alternative<TurnCmd>(InterceptCmd(first, {})));
   const Vector2D point = InterceptPoint(first);
   EXPECT_NEAR(point.Dist(est.ball_pos), 0.0, 1e-9);
-  bool got = false;
-  for (int c = 0; c <= est.cycles + 2 && !got; ++c) {
-    DecisionContext ctx(w, models_);
-    if (ctx.kickable()) {
-      got = true;
-      break;
-    }
-    testing_util::Step(mp_, InterceptCmd(ctx, {}), &w);
-  }
-  EXPECT_TRUE(got) << "estimate " << est.cycles << " cycles";
+  EXPECT_TRUE(InterceptGetsTheBall(w, models_, est.cycles + 2))
+      << "estimate " << est.cycles << " cycles";
 }
 
 // With angled dashes allowed the estimate may reach a ball passing beside
@@ -132,16 +135,8 @@ TEST_F(SkillsTest, InterceptFollowsAnAngledDashEstimate) {
   const BodyCmd cmd = InterceptCmd(first, {});
   ASSERT_TRUE(std::holds_alternative<DashCmd>(cmd));
   EXPECT_NEAR(std::get<DashCmd>(cmd).direction, est.dash_dir, 1e-9);
-  bool got = false;
-  for (int c = 0; c <= est.cycles + 1 && !got; ++c) {
-    DecisionContext ctx(w, angled);
-    if (ctx.kickable()) {
-      got = true;
-      break;
-    }
-    testing_util::Step(mp_, InterceptCmd(ctx, {}), &w);
-  }
-  EXPECT_TRUE(got) << "estimate " << est.cycles << " cycles";
+  EXPECT_TRUE(InterceptGetsTheBall(w, angled, est.cycles + 1))
+      << "estimate " << est.cycles << " cycles";
 }
 
 // InterceptSkillOptions::small_turn_dash_angle: a small turn the estimate

@@ -393,6 +393,13 @@ TEST_F(BrainServerTest, HostileStreamsEndAloneWhileOthersAreServed) {
   EXPECT_GE(server_->service().streams_rejected(), 6);
 }
 
+// The fake strategy's answer to request `sequence`: the same sequence, a
+// dash of power `sequence`.
+bool IsFakeAnswer(const pb::Decision& decision, uint64_t sequence) {
+  return decision.sequence() == sequence &&
+         decision.commands().body().dash().power() == static_cast<double>(sequence);
+}
+
 TEST_F(BrainServerTest, ManySessionsFromTwoMatchesAreAllAnswered) {
   constexpr int kDecisions = 10;
   std::vector<std::thread> players;
@@ -411,8 +418,7 @@ TEST_F(BrainServerTest, ManySessionsFromTwoMatchesAreAllAnswered) {
           }
           for (int i = 1; i <= kDecisions; ++i) {
             std::optional<pb::Decision> decision = client.Decide(static_cast<uint64_t>(i), i);
-            if (!decision.has_value() || decision->sequence() != static_cast<uint64_t>(i) ||
-                decision->commands().body().dash().power() != i) {
+            if (!decision.has_value() || !IsFakeAnswer(*decision, static_cast<uint64_t>(i))) {
               failures.fetch_add(1);
               return;
             }
@@ -455,8 +461,7 @@ TEST_F(BrainServerTest, InlineDecisionsAreAnsweredInOrder) {
       for (int i = 1; i <= 10; ++i) {
         std::optional<pb::BrainMessage> reply = client.Read();
         if (!reply.has_value() || !reply->has_decision() ||
-            reply->decision().sequence() != static_cast<uint64_t>(i) ||
-            reply->decision().commands().body().dash().power() != i) {
+            !IsFakeAnswer(reply->decision(), static_cast<uint64_t>(i))) {
           failures.fetch_add(1);
           return;
         }

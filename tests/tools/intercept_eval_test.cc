@@ -6,20 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/tools/rcg_builders.h"
+
 namespace ss2d {
 namespace intercept_eval {
 namespace {
 
-rcg::Player P(char side, int unum, double x, double y, double body) {
-  rcg::Player p;
-  p.side = side;
-  p.unum = unum;
-  p.state = rcg::kStateStand;
-  p.x = x;
-  p.y = y;
-  p.body = body;
-  return p;
-}
+using rcg::testing::MakePlayer;
 
 rcg::Show S(int cycle, const rcg::Ball& ball, std::vector<rcg::Player> players) {
   rcg::Show s;
@@ -35,9 +28,9 @@ rcg::Show S(int cycle, const rcg::Ball& ball, std::vector<rcg::Player> players) 
 // first cycle.
 rcg::Log TackledPass() {
   rcg::Log log;
-  rcg::Player r10 = P('r', 10, 6.0, 0.0, 180.0);
-  const rcg::Player r9 = P('r', 9, 0.0, 0.0, 0.0);
-  rcg::Player l4 = P('l', 4, 5.2, 0.4, 180.0);
+  rcg::Player r10 = MakePlayer('r', 10, 6.0, 0.0, 180.0);
+  const rcg::Player r9 = MakePlayer('r', 9, 0.0, 0.0, 0.0);
+  rcg::Player l4 = MakePlayer('l', 4, 5.2, 0.4, 180.0);
   log.shows.push_back(S(100, {5.4, 0.0, 0.0, 0.0}, {l4, r9, r10}));
   r10.kick_count = 1;
   log.shows.push_back(S(101, {4.0, 0.0, -1.4, 0.0}, {l4, r9, r10}));

@@ -8,19 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "tests/tools/rcg_builders.h"
+
 namespace ss2d {
 namespace accuracy {
 namespace {
 
-rcg::Player P(char side, int unum, double x, double y) {
-  rcg::Player p;
-  p.side = side;
-  p.unum = unum;
-  p.state = rcg::kStateStand;
-  p.x = x;
-  p.y = y;
-  return p;
-}
+using rcg::testing::MakePlayer;
 
 TEST(PercentileTest, InterpolatesBetweenClosestRanks) {
   std::vector<double> v = {5, 1, 4, 2, 3};
@@ -80,7 +74,8 @@ TEST(TraceLineTest, ParsesWriterFormat) {
 
 TEST(IdentityTest, NearestTruthDecidesSideAndUnum) {
   rcg::Show truth;
-  truth.players = {P('l', 1, 0, 0), P('l', 2, 10, 0), P('r', 3, 20, 0), P('r', 4, 30, 0)};
+  truth.players = {MakePlayer('l', 1, 0, 0), MakePlayer('l', 2, 10, 0), MakePlayer('r', 3, 20, 0),
+                   MakePlayer('r', 4, 30, 0)};
   std::vector<TracePlayer> est = {
       {'l', 2, 10.5, 0.0, 0},  // right: side and unum
       {'r', 0, 19.0, 0.5, 4},  // right: side, unum unknown
