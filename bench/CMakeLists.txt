@@ -36,3 +36,14 @@ add_executable(ss2d_bench_team_state team_state_bench.cc)
 target_include_directories(ss2d_bench_team_state PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(ss2d_bench_team_state PRIVATE ${SS2D_WARNINGS})
 target_link_libraries(ss2d_bench_team_state PRIVATE benchmark::benchmark ss2d_serving)
+
+# proxy: what one decision costs the player proxy's process (BrainClient
+# Submit + Await against a fake brain child, plus parsing the cycle's
+# datagrams): round trip percentiles, CPU us and context switches per
+# decision. docs/PERFORMANCE.md has the runs.
+add_executable(ss2d_proxy_bench proxy_bench.cc)
+target_include_directories(ss2d_proxy_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(ss2d_proxy_bench PRIVATE ${SS2D_WARNINGS})
+target_compile_definitions(ss2d_proxy_bench PRIVATE SS2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(ss2d_proxy_bench PRIVATE ss2d_agent_runtime absl::flags absl::flags_parse
+    absl::strings absl::synchronization gRPC::grpc++ Threads::Threads)

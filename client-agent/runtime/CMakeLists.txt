@@ -19,4 +19,5 @@ ss2d_library(ss2d_agent_runtime
     absl::str_format
     Threads::Threads)
 
-ss2d_executable(ss2d-agent SRCS main.cc DEPS ss2d_agent_runtime absl::flags_parse)
+ss2d_executable(ss2d-agent SRCS main.cc DEPS ss2d_agent_runtime absl::flags_parse
+                absl::synchronization)

@@ -1,6 +1,8 @@
 #include "client-agent/runtime/brain_client.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <deque>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -20,8 +22,59 @@ namespace {
 // buffer without limit; old requests are useless anyway.
 constexpr size_t kMaxOutbox = 8;
 constexpr size_t kMaxInbox = 8;
+// How long opening a stream (call started, Hello written) may take.
+constexpr int kOpenTimeoutMs = 2000;
+// How long a Goodbye may take before the stream is cancelled.
+constexpr int kGoodbyeTimeoutMs = 300;
+// The background thread's wait steps (Shutdown stays prompt).
+constexpr int kStepMs = 50;
+
+// The completion-queue tags of a stream's operations.
+enum class Op : intptr_t { kRead = 1, kWrite, kWritesDone, kFinish };
+
+void* TagOf(Op op) { return reinterpret_cast<void*>(static_cast<intptr_t>(op)); }
+Op OpOf(void* tag) { return static_cast<Op>(reinterpret_cast<intptr_t>(tag)); }
+
+gpr_timespec ToGpr(BrainClient::Clock::time_point deadline) {
+  const int64_t us =
+      std::chrono::duration_cast<std::chrono::microseconds>(deadline - BrainClient::Clock::now())
+          .count();
+  return gpr_time_add(gpr_now(GPR_CLOCK_MONOTONIC),
+                      gpr_time_from_micros(std::max<int64_t>(us, 0), GPR_TIMESPAN));
+}
 
 }  // namespace
+
+// One PlayerSession call on its own completion queue. Members are destroyed
+// in reverse order: the call, then its context, then the queue.
+struct BrainClient::Stream {
+  grpc::CompletionQueue cq;
+  grpc::ClientContext context;
+  std::unique_ptr<grpc::ClientAsyncReaderWriter<AgentMessage, BrainMessage>> call;
+  uint64_t id = 0;
+  BrainMessage incoming;  // the pending Read's target
+  std::deque<AgentMessage> outbox;
+  std::deque<Decision> inbox;
+  bool read_pending = false;
+  bool write_pending = false;
+  bool writes_done_pending = false;
+  bool finish_pending = false;
+  bool broken = false;       // an operation failed, or the stream is closing
+  bool reads_ended = false;  // a Read failed: the brain closed its side
+  grpc::Status status;       // Finish's
+
+  bool AnyPending() const {
+    return read_pending || write_pending || writes_done_pending || finish_pending;
+  }
+  void StartWrite(const AgentMessage& message) {
+    call->Write(message, TagOf(Op::kWrite));
+    write_pending = true;
+  }
+  void StartRead() {
+    call->Read(&incoming, TagOf(Op::kRead));
+    read_pending = true;
+  }
+};
 
 BrainClient::BrainClient(BrainClientOptions options) : options_(std::move(options)) {
   thread_ = std::thread([this] { Run(); });
@@ -37,7 +90,7 @@ void BrainClient::Shutdown(const std::string& reason) {
       goodbye_reason_ = reason;
     }
   }
-  NotifyAll();
+  cv_.notify_all();
   if (thread_.joinable()) thread_.join();
 }
 
@@ -46,7 +99,7 @@ void BrainClient::SetHello(const brain::v1::Hello& hello) {
     std::lock_guard<std::mutex> lock(mu_);
     hello_ = hello;
   }
-  NotifyAll();
+  cv_.notify_all();
 }
 
 void BrainClient::AddChange(const brain::v1::ChangePlayerType& change) {
@@ -64,44 +117,124 @@ BrainCounters BrainClient::counters() const {
   return counters_;
 }
 
-BrainClient::Ticket BrainClient::Submit(DecisionRequest request) {
-  Ticket ticket;
+void BrainClient::MarkBroken(Stream& stream) {
+  if (stream.broken) return;
+  stream.broken = true;
   {
     std::lock_guard<std::mutex> lock(mu_);
-    if (!live_ || stopping_) return ticket;
-    ticket.sent = true;
-    ticket.stream = stream_id_;
-    ticket.sequence = next_sequence_++;
-    request.set_sequence(ticket.sequence);
-    AgentMessage message;
-    *message.mutable_decision() = std::move(request);
-    outbox_.push_back(std::move(message));
-    while (outbox_.size() > kMaxOutbox) outbox_.pop_front();
+    live_ = false;
   }
   cv_.notify_all();
+}
+
+void BrainClient::Handle(Stream& stream, void* tag, bool ok) {
+  switch (OpOf(tag)) {
+    case Op::kRead:
+      stream.read_pending = false;
+      if (!ok) {
+        stream.reads_ended = true;
+        MarkBroken(stream);
+        break;
+      }
+      if (stream.incoming.has_decision()) {
+        stream.inbox.push_back(std::move(*stream.incoming.mutable_decision()));
+        if (stream.inbox.size() > kMaxInbox) {
+          stream.inbox.pop_front();
+          std::lock_guard<std::mutex> lock(mu_);
+          ++counters_.late_dropped;
+        }
+      } else if (stream.incoming.has_hello_ack()) {
+        const brain::v1::HelloAck& ack = stream.incoming.hello_ack();
+        if (ack.resumed()) {
+          std::lock_guard<std::mutex> lock(mu_);
+          ++counters_.resumed_acks;
+        }
+        Log(LogLevel::kDebug,
+            absl::StrCat("hello ack: session ", ack.session_id(), " resumed=", ack.resumed()));
+      }
+      // Reads go on while the stream closes: the Goodbye waits for the end.
+      stream.StartRead();
+      break;
+    case Op::kWrite:
+      stream.write_pending = false;
+      if (!ok) {
+        MarkBroken(stream);
+      } else if (!stream.broken && !stream.outbox.empty()) {
+        stream.StartWrite(stream.outbox.front());
+        stream.outbox.pop_front();
+      }
+      break;
+    case Op::kWritesDone:
+      stream.writes_done_pending = false;
+      break;
+    case Op::kFinish:
+      stream.finish_pending = false;
+      break;
+  }
+}
+
+void BrainClient::Drain(Stream& stream) {
+  void* tag = nullptr;
+  bool ok = false;
+  while (stream.cq.AsyncNext(&tag, &ok, gpr_inf_past(GPR_CLOCK_MONOTONIC)) ==
+         grpc::CompletionQueue::GOT_EVENT) {
+    Handle(stream, tag, ok);
+  }
+}
+
+BrainClient::Ticket BrainClient::Submit(DecisionRequest request) {
+  Ticket ticket;
+  std::unique_lock<std::timed_mutex> stream_lock(stream_mu_, std::try_to_lock);
+  if (!stream_lock.owns_lock() || !stream_) return ticket;  // opening or closing
+  Stream& stream = *stream_;
+  Drain(stream);
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (!live_ || stopping_ || stream.broken) return ticket;
+    ticket.sent = true;
+    ticket.stream = stream.id;
+    ticket.sequence = next_sequence_++;
+  }
+  request.set_sequence(ticket.sequence);
+  AgentMessage message;
+  *message.mutable_decision() = std::move(request);
+  if (!stream.write_pending) {
+    stream.StartWrite(message);  // serializes the message now
+  } else {
+    stream.outbox.push_back(std::move(message));
+    while (stream.outbox.size() > kMaxOutbox) stream.outbox.pop_front();
+  }
   return ticket;
 }
 
 std::optional<Decision> BrainClient::Await(const Ticket& ticket, Clock::time_point deadline) {
   if (!ticket.sent) return std::nullopt;
-  std::unique_lock<std::mutex> lock(mu_);
+  std::unique_lock<std::timed_mutex> stream_lock(stream_mu_, std::defer_lock);
+  if (!stream_lock.try_lock_until(deadline)) return std::nullopt;
+  if (!stream_ || stream_->id != ticket.stream) return std::nullopt;
+  Stream& stream = *stream_;
+  const gpr_timespec gpr_deadline = ToGpr(deadline);
   while (true) {
-    while (!inbox_.empty()) {
-      auto [stream, decision] = std::move(inbox_.front());
-      inbox_.pop_front();
-      if (stream == ticket.stream && decision.sequence() == ticket.sequence) return decision;
-      if (stream == ticket.stream && decision.sequence() > ticket.sequence) {
+    while (!stream.inbox.empty()) {
+      Decision decision = std::move(stream.inbox.front());
+      stream.inbox.pop_front();
+      if (decision.sequence() == ticket.sequence) return decision;
+      if (decision.sequence() > ticket.sequence) {
         // From the future: cannot happen with a correct brain; keep it out.
         Log(LogLevel::kWarning,
             absl::StrCat("brain answered unknown sequence ", decision.sequence(), " (awaiting ",
                          ticket.sequence, ")"));
       }
+      std::lock_guard<std::mutex> lock(mu_);
       ++counters_.late_dropped;
     }
-    if (stopping_ || !live_ || stream_id_ != ticket.stream) return std::nullopt;
-    if (decision_cv_.wait_until(lock, deadline) == std::cv_status::timeout && inbox_.empty()) {
+    if (stream.broken) return std::nullopt;
+    void* tag = nullptr;
+    bool ok = false;
+    if (stream.cq.AsyncNext(&tag, &ok, gpr_deadline) != grpc::CompletionQueue::GOT_EVENT) {
       return std::nullopt;
     }
+    Handle(stream, tag, ok);
   }
 }
 
@@ -131,7 +264,7 @@ void BrainClient::Run() {
     const auto give_up = Clock::now() + std::chrono::milliseconds(backoff_ms);
     while (!connected && Clock::now() < give_up) {
       connected = channel->WaitForConnected(
-          gpr_time_add(gpr_now(GPR_CLOCK_MONOTONIC), gpr_time_from_millis(50, GPR_TIMESPAN)));
+          gpr_time_add(gpr_now(GPR_CLOCK_MONOTONIC), gpr_time_from_millis(kStepMs, GPR_TIMESPAN)));
       std::lock_guard<std::mutex> lock(mu_);
       if (stopping_) return;
     }
@@ -168,98 +301,128 @@ void BrainClient::Run() {
 
 bool BrainClient::RunStream(const std::shared_ptr<grpc::Channel>& channel) {
   auto stub = brain::v1::PlayerSession::NewStub(channel);
-  grpc::ClientContext context;
-  std::unique_ptr<grpc::ClientReaderWriter<AgentMessage, BrainMessage>> stream =
-      stub->Play(&context);
-  AgentMessage hello;
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    *hello.mutable_hello() = *hello_;
-  }
-  if (!stream->Write(hello)) {
-    context.TryCancel();
-    grpc::Status status = stream->Finish();
-    Log(LogLevel::kInfo, absl::StrCat("brain stream failed to open: ", status.error_message()));
-    return false;
-  }
   uint64_t my_stream = 0;
   {
+    std::lock_guard<std::timed_mutex> stream_lock(stream_mu_);
+    auto stream = std::make_unique<Stream>();
+    AgentMessage hello;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      *hello.mutable_hello() = *hello_;
+    }
+    // Corked: the call's metadata goes out with the Hello, and StartCall
+    // queues no operation of its own (it would share the write's slot).
+    stream->context.set_initial_metadata_corked(true);
+    stream->call = stub->PrepareAsyncPlay(&stream->context, &stream->cq);
+    stream->call->StartCall(nullptr);
+    stream->StartWrite(hello);
+    stream->StartRead();
+    // Until the Hello is written.
+    const auto give_up = Clock::now() + std::chrono::milliseconds(kOpenTimeoutMs);
+    bool stopping = false;
+    while (stream->write_pending && !stream->broken && !stopping && Clock::now() < give_up) {
+      void* tag = nullptr;
+      bool ok = false;
+      if (stream->cq.AsyncNext(&tag, &ok,
+                               ToGpr(Clock::now() + std::chrono::milliseconds(kStepMs))) ==
+          grpc::CompletionQueue::GOT_EVENT) {
+        Handle(*stream, tag, ok);
+      }
+      std::lock_guard<std::mutex> lock(mu_);
+      stopping = stopping_;
+    }
+    if (stream->write_pending || stream->broken || stopping) {
+      CloseStream(*stream, /*say_goodbye=*/false);
+      if (!stopping) {
+        Log(LogLevel::kInfo,
+            absl::StrCat("brain stream failed to open: ", stream->status.error_message()));
+      }
+      return false;
+    }
     std::lock_guard<std::mutex> lock(mu_);
     my_stream = ++stream_id_;
+    stream->id = my_stream;
     next_sequence_ = 1;
-    outbox_.clear();
-    inbox_.clear();
     live_ = true;
     ++counters_.streams_opened;
     if (counters_.streams_opened > 1) ++counters_.reconnects;
+    stream_ = std::move(stream);
   }
   Log(LogLevel::kInfo, absl::StrCat("brain session ", my_stream == 1 ? "opened" : "resumed", " at ",
                                     options_.target, " (stream ", my_stream, ")"));
-  NotifyAll();
 
-  bool reader_done = false;
-  std::thread reader([&] {
-    BrainMessage message;
-    while (stream->Read(&message)) {
-      std::lock_guard<std::mutex> lock(mu_);
-      if (message.has_decision()) {
-        inbox_.emplace_back(my_stream, std::move(*message.mutable_decision()));
-        while (inbox_.size() > kMaxInbox) {
-          inbox_.pop_front();
-          ++counters_.late_dropped;
-        }
-      } else if (message.has_hello_ack()) {
-        if (message.hello_ack().resumed()) ++counters_.resumed_acks;
-        Log(LogLevel::kDebug, absl::StrCat("hello ack: session ", message.hello_ack().session_id(),
-                                           " resumed=", message.hello_ack().resumed()));
-      }
-      decision_cv_.notify_all();
-    }
-    std::lock_guard<std::mutex> lock(mu_);
+  // The caller's thread drives the stream now; wait until it breaks or the
+  // client stops.
+  bool say_goodbye = false;
+  {
+    std::unique_lock<std::mutex> lock(mu_);
+    cv_.wait(lock, [this] { return stopping_ || !live_; });
+    say_goodbye = stopping_ && live_;
     live_ = false;
-    reader_done = true;
-    NotifyAll();
-  });
-
-  // Writer: this thread.
-  std::unique_lock<std::mutex> lock(mu_);
-  while (true) {
-    cv_.wait(lock, [this] { return stopping_ || !live_ || !outbox_.empty(); });
-    if (stopping_ || !live_) break;
-    AgentMessage message = std::move(outbox_.front());
-    outbox_.pop_front();
-    lock.unlock();
-    const bool ok = stream->Write(message);
-    lock.lock();
-    if (!ok) {
-      live_ = false;
-      NotifyAll();
-      break;
-    }
   }
-  const bool say_goodbye = stopping_ && live_;
-  live_ = false;
-  const std::string reason = goodbye_reason_;
-  lock.unlock();
-  NotifyAll();
-  if (say_goodbye) {
-    AgentMessage goodbye;
-    goodbye.mutable_goodbye()->set_reason(reason);
-    stream->Write(goodbye);
-    stream->WritesDone();
-    // Give the brain a moment to close its side, then cancel.
-    std::unique_lock<std::mutex> wait_lock(mu_);
-    cv_.wait_for(wait_lock, std::chrono::milliseconds(300), [&] { return reader_done; });
+  std::unique_ptr<Stream> stream;
+  {
+    std::lock_guard<std::timed_mutex> stream_lock(stream_mu_);
+    stream = std::move(stream_);
   }
-  context.TryCancel();
-  reader.join();
-  const grpc::Status status = stream->Finish();
+  CloseStream(*stream, say_goodbye);
   if (!say_goodbye) {
     Log(LogLevel::kWarning,
-        absl::StrCat("brain stream ", my_stream, " ended (", status.error_code(), ": ",
-                     status.error_message(), "); using the fallback until it is back"));
+        absl::StrCat("brain stream ", my_stream, " ended (", stream->status.error_code(), ": ",
+                     stream->status.error_message(), "); using the fallback until it is back"));
   }
   return true;
+}
+
+void BrainClient::CloseStream(Stream& stream, bool say_goodbye) {
+  void* tag = nullptr;
+  bool ok = false;
+  auto step_until = [&](Clock::time_point until) {
+    if (stream.cq.AsyncNext(&tag, &ok, ToGpr(until)) == grpc::CompletionQueue::GOT_EVENT) {
+      Handle(stream, tag, ok);
+    }
+  };
+  const bool was_broken = stream.broken;
+  stream.broken = true;  // no new writes from here on
+  stream.outbox.clear();
+  if (say_goodbye && !was_broken) {
+    const auto until = Clock::now() + std::chrono::milliseconds(kGoodbyeTimeoutMs);
+    while (stream.write_pending && Clock::now() < until) step_until(until);
+    if (!stream.write_pending) {
+      AgentMessage goodbye;
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        goodbye.mutable_goodbye()->set_reason(goodbye_reason_);
+      }
+      stream.StartWrite(goodbye);
+      while (stream.write_pending && Clock::now() < until) step_until(until);
+      if (!stream.write_pending) {
+        stream.call->WritesDone(TagOf(Op::kWritesDone));
+        stream.writes_done_pending = true;
+      }
+      // Give the brain a moment to close its side, then cancel.
+      while (!stream.reads_ended && Clock::now() < until) step_until(until);
+    }
+  }
+  // When the brain ended the call (its reads ended), its status is known and
+  // the other operations end by themselves; otherwise cancel it. Every
+  // operation fails promptly once cancelled. Finish after the reads.
+  bool cancelled = false;
+  const auto cancel_at = Clock::now() + std::chrono::milliseconds(kGoodbyeTimeoutMs);
+  while (true) {
+    if (!cancelled && (!stream.reads_ended || Clock::now() >= cancel_at)) {
+      stream.context.TryCancel();
+      cancelled = true;
+    }
+    if (!stream.read_pending && !stream.write_pending && !stream.writes_done_pending) break;
+    step_until(cancelled ? Clock::now() + std::chrono::seconds(1) : cancel_at);
+  }
+  stream.call->Finish(&stream.status, TagOf(Op::kFinish));
+  stream.finish_pending = true;
+  while (stream.AnyPending()) step_until(Clock::now() + std::chrono::seconds(1));
+  stream.cq.Shutdown();
+  while (stream.cq.Next(&tag, &ok)) {
+  }
 }
 
 }  // namespace ss2d::agent

@@ -15,14 +15,23 @@
 // - Await() waits until the Decision for that ticket arrives, the stream
 //   breaks, or the deadline passes. Decisions for other (older) sequences
 //   are dropped and counted as late.
-// Thread-safe.
+// - The live stream is driven on the caller's thread, with gRPC's
+//   asynchronous API on a completion queue of the stream's own: Submit()
+//   starts the write itself (one in flight; later ones wait in a small
+//   bounded outbox) and Await() polls the queue up to the deadline, so a
+//   decision costs no hop to another thread. Completions that arrive
+//   between calls wait in the queue until the next Submit() (which first
+//   handles them without blocking) or Await(). The background thread only
+//   connects, opens (Hello), and closes (Goodbye) streams; while it does,
+//   Submit() returns sent = false.
+// Thread-safe; while one thread is in Await(), another thread's Submit()
+// finds the stream busy and returns sent = false.
 #ifndef SS2D_CLIENT_AGENT_RUNTIME_BRAIN_CLIENT_H_
 #define SS2D_CLIENT_AGENT_RUNTIME_BRAIN_CLIENT_H_
 
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -68,33 +77,41 @@ class BrainClient {
   void Shutdown(const std::string& reason);
 
  private:
+  struct Stream;
+
   void Run();
   // One stream from open to break. Returns true when the stream was live
   // (the Hello was written).
   bool RunStream(const std::shared_ptr<grpc::Channel>& channel);
+  // Ends `stream` (Goodbye first when `say_goodbye`) and waits for every
+  // operation it has in flight.
+  void CloseStream(Stream& stream, bool say_goodbye);
+  // Handles one completion of `stream`'s queue.
+  void Handle(Stream& stream, void* tag, bool ok);
+  // Handles the completions already queued, without blocking.
+  void Drain(Stream& stream);
+  // Marks `stream` broken; the background thread then closes it.
+  void MarkBroken(Stream& stream);
   // Sleeps up to `ms`, returns early (true) when shutting down.
   bool SleepOrStop(int ms);
-  void NotifyAll() {
-    cv_.notify_all();
-    decision_cv_.notify_all();
-  }
 
   const BrainClientOptions options_;
 
+  // Whoever holds stream_mu_ drives stream_ (its calls and its completion
+  // queue): Submit()/Await() on the caller's thread while it is live, the
+  // background thread while it opens or closes it. Locked before mu_.
+  std::timed_mutex stream_mu_;
+  std::unique_ptr<Stream> stream_;
+
   mutable std::mutex mu_;
-  // cv_: state changes and the outbox (the writer, Run's waits);
-  // decision_cv_: a decision arrived (Await). Apart so that an answer wakes
-  // only the thread waiting for it. State changes notify both (NotifyAll).
+  // State changes (Run's waits): Hello known, stream broken, stopping.
   std::condition_variable cv_;
-  std::condition_variable decision_cv_;
   bool stopping_ = false;
   std::string goodbye_reason_;
   std::optional<brain::v1::Hello> hello_;
   bool live_ = false;
   uint64_t stream_id_ = 0;
   uint64_t next_sequence_ = 1;
-  std::deque<brain::v1::AgentMessage> outbox_;
-  std::deque<std::pair<uint64_t, brain::v1::Decision>> inbox_;  // (stream, decision)
   BrainCounters counters_;
 
   std::thread thread_;

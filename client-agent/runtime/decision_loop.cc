@@ -118,20 +118,21 @@ absl::Status DecisionLoop::Decide(DecisionTrigger trigger, double trigger_time_m
   request.set_cycle(cycle_);
   request.set_trigger(trigger);
   request.set_deadline_ms(options_.deadline_ms);
-  for (const ServerMessage& m : pending_) *request.add_messages() = m;
+  // The messages move into the request; copies of the few worth keeping
+  // stay in case it is not delivered.
+  std::vector<ServerMessage> kept;
+  for (ServerMessage& m : pending_) {
+    if (KeepWhenUndelivered(m)) kept.push_back(m);
+    *request.add_messages() = std::move(m);
+  }
+  pending_.clear();
   if (have_previous_) {
     *request.mutable_previous_sent() = previous_sent_;
     request.set_previous_was_fallback(previous_was_fallback_);
   }
   const BrainClient::Ticket ticket = brain_.Submit(std::move(request));
-  if (ticket.sent) {
-    pending_.clear();
-  } else {
-    // The brain never saw these; keep the play-mode changes for it.
-    pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
-                                  [](const ServerMessage& m) { return !KeepWhenUndelivered(m); }),
-                   pending_.end());
-  }
+  // The brain never saw these; keep the play-mode changes for it.
+  if (!ticket.sent) pending_ = std::move(kept);
   const double deadline_ms = trigger_time_ms + options_.deadline_ms;
   const auto deadline =
       BrainClient::Clock::now() +

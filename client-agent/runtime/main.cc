@@ -13,6 +13,7 @@
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
 #include "absl/strings/str_cat.h"
+#include "absl/synchronization/mutex.h"
 #include "client-agent/runtime/agent.h"
 #include "client-agent/runtime/log.h"
 
@@ -50,6 +51,10 @@ int main(int argc, char** argv) {
       "ss2d-agent --team T [--goalie] [--host H --port P] [--brain HOST:PORT]: one player "
       "proxy between rcssserver and ss2d-brain");
   absl::ParseCommandLine(argc, argv);
+  // absl::Mutex (gRPC's locks) checks every lock for deadlock cycles when
+  // the library was built without NDEBUG, as Debian's is: a global graph
+  // update per lock, a few percent of the proxy's CPU. Off.
+  absl::SetMutexDeadlockDetectionMode(absl::OnDeadlockCycle::kIgnore);
 
   auto level = ss2d::agent::ParseLogLevel(absl::GetFlag(FLAGS_log_level));
   if (!level.ok()) {

@@ -36,3 +36,11 @@ add_dependencies(prometheus_test ss2d-agent ss2d-brain)
 add_test(NAME prometheus_scrape COMMAND prometheus_test)
 set_tests_properties(prometheus_scrape PROPERTIES LABELS "prometheus;e2e" TIMEOUT 120
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# BrainClient's contract against the in-process fake brain (127.0.0.1).
+ss2d_test(brain_client_test
+  SRCS
+    brain_client_test.cc
+    fake_brain.cc
+  DEPS ss2d_agent_runtime absl::strings Threads::Threads
+  LABELS agent)
