@@ -57,6 +57,10 @@ ABSL_FLAG(std::string, strategy_dir, "",
           "compiled-in strategies only");
 ABSL_FLAG(absl::Duration, strategy_poll, absl::Seconds(2),
           "how often --strategy_dir is checked for changed files; 0: only on ReloadStrategies");
+ABSL_FLAG(std::string, decide_on_truth, "",
+          "research ablation: the parts (self,ball,teammates,opponents or all) of the server's "
+          "fullstate that perception-mode sessions decide on instead of their estimate; needs "
+          "server::fullstate_l/_r on and proxies without --fullstate");
 ABSL_FLAG(bool, health, true, "serve grpc.health.v1.Health");
 ABSL_FLAG(bool, reflection, true, "serve gRPC server reflection");
 ABSL_FLAG(absl::Duration, shutdown_grace, absl::Seconds(2),
@@ -107,6 +111,19 @@ int main(int argc, char** argv) {
   }
   ss2d::serving::SessionFactories factories = ss2d::serving::DefaultSessionFactories();
   factories.world_trace_dir = absl::GetFlag(FLAGS_world_trace);
+  absl::StatusOr<ss2d::TruthParts> truth =
+      ss2d::ParseTruthParts(absl::GetFlag(FLAGS_decide_on_truth));
+  if (!truth.ok()) {
+    std::fprintf(stderr, "ss2d-brain: --decide_on_truth: %s\n", truth.status().ToString().c_str());
+    return 1;
+  }
+  if (truth->any()) {
+    ss2d::PerceptionWorldModel::Options perception;
+    perception.decide_on_truth = *truth;
+    factories.world_model = ss2d::serving::WorldModelFactoryWith(perception);
+    std::fprintf(stderr, "ss2d-brain: ablation: perception sessions decide on the true %s\n",
+                 truth->ToString().c_str());
+  }
   factories.record_dir = record_dir;
   absl::StatusOr<std::unique_ptr<ss2d::serving::BrainServer>> server =
       ss2d::serving::BrainServer::Start(options, factories);

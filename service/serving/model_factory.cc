@@ -13,6 +13,14 @@ absl::StatusOr<std::unique_ptr<WorldModel>> MakeWorldModelFor(const brain::v1::H
   return MakePerceptionWorldModel();
 }
 
+WorldModelFactory WorldModelFactoryWith(PerceptionWorldModel::Options perception) {
+  return
+      [perception](const brain::v1::Hello& hello) -> absl::StatusOr<std::unique_ptr<WorldModel>> {
+        if (hello.use_fullstate()) return MakeFullStateWorldModel();
+        return MakePerceptionWorldModel(perception);
+      };
+}
+
 absl::StatusOr<std::unique_ptr<Strategy>> MakeStrategyFor(const brain::v1::Hello& hello) {
   // Hello.strategy names one of MakeStrategy's ("chain", "rules",
   // "baseline"); "" and unknown names get the default strategy.

@@ -15,12 +15,17 @@
 #include "absl/status/statusor.h"
 #include "service/behavior/strategy.h"
 #include "service/serving/session.h"
+#include "service/world/perception/perception_world_model.h"
 #include "service/world/world_model.h"
 #include "ss2d/brain/v1/session.pb.h"
 
 namespace ss2d::serving {
 
 absl::StatusOr<std::unique_ptr<WorldModel>> MakeWorldModelFor(const brain::v1::Hello& hello);
+
+// MakeWorldModelFor, with `perception` as the options of every perception
+// model (e.g. PerceptionWorldModel::Options::decide_on_truth, the ablation).
+WorldModelFactory WorldModelFactoryWith(PerceptionWorldModel::Options perception);
 absl::StatusOr<std::unique_ptr<Strategy>> MakeStrategyFor(const brain::v1::Hello& hello);
 
 // {MakeWorldModelFor, MakeStrategyFor, `strategies`}; a null `strategies`

@@ -101,6 +101,67 @@ TEST(ReplayTest, EstimateTracksFullstateTruth) {
   EXPECT_NE(trace.find("\"truth\":{"), std::string::npos);
 }
 
+// The truth ablation: the chosen parts come from the ground truth, the
+// others stay the estimate, and the trackers underneath are untouched.
+TEST(ReplayTest, DecideOnTruthReplacesOnlyTheChosenParts) {
+  const std::vector<brain::v1::ServerMessage> msgs =
+      LoadTranscript(std::string(SS2D_TEST_DATA_DIR) + "/player_v18_fullstate.txt");
+  size_t first = 0;
+  const brain::v1::Hello hello = HelloFrom(msgs, &first);
+  PerceptionWorldModel plain;
+  PerceptionWorldModel::Options options;
+  options.decide_on_truth.ball = true;
+  options.decide_on_truth.opponents = true;
+  PerceptionWorldModel ablated(options);
+  ASSERT_TRUE(plain.Init(hello).ok());
+  ASSERT_TRUE(ablated.Init(hello).ok());
+  int compared = 0, ball_differs = 0;
+  for (size_t i = first; i < msgs.size(); ++i) {
+    plain.Apply(msgs[i]);
+    ablated.Apply(msgs[i]);
+    if (!msgs[i].has_see()) continue;
+    plain.Finish();
+    ablated.Finish();
+    const WorldState* truth = ablated.ground_truth();
+    ASSERT_NE(truth, nullptr);
+    const WorldState& est = plain.state();
+    const WorldState& mixed = ablated.state();
+    ASSERT_EQ(truth->cycle, mixed.cycle);
+    ++compared;
+    EXPECT_EQ(mixed.ball.pos.x, truth->ball.pos.x);
+    EXPECT_EQ(mixed.ball.pos.y, truth->ball.pos.y);
+    EXPECT_EQ(mixed.ball.vel.x, truth->ball.vel.x);
+    EXPECT_EQ(mixed.ball.pos_count, 0);
+    if (est.ball.pos.Dist(truth->ball.pos) > 1e-9) ++ball_differs;
+    ASSERT_EQ(mixed.opponents.size(), truth->opponents.size());
+    // Self and teammates are still the estimate.
+    EXPECT_EQ(mixed.self.pos.x, est.self.pos.x);
+    EXPECT_EQ(mixed.self.body, est.self.body);
+    ASSERT_EQ(mixed.teammates.size(), est.teammates.size());
+    EXPECT_FALSE(mixed.from_fullstate);
+  }
+  EXPECT_GT(compared, 10);
+  EXPECT_GT(ball_differs, 0) << "the estimate never differed from the truth: nothing was shown";
+}
+
+TEST(TruthPartsTest, ParsesNamesAndRejectsUnknownOnes) {
+  absl::StatusOr<TruthParts> none = ParseTruthParts("");
+  ASSERT_TRUE(none.ok());
+  EXPECT_FALSE(none->any());
+  absl::StatusOr<TruthParts> two = ParseTruthParts("ball, opponents");
+  ASSERT_TRUE(two.ok());
+  EXPECT_TRUE(two->ball && two->opponents);
+  EXPECT_FALSE(two->self || two->teammates);
+  EXPECT_EQ(two->ToString(), "ball,opponents");
+  absl::StatusOr<TruthParts> all = ParseTruthParts("all");
+  ASSERT_TRUE(all.ok());
+  EXPECT_EQ(all->ToString(), "self,ball,teammates,opponents");
+  absl::StatusOr<TruthParts> bad = ParseTruthParts("ball,referee");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(bad.status().message().find("referee"), std::string::npos);
+}
+
 // Against helios-base (no fullstate): every see localizes on the pitch,
 // the opponents are told from us by team name and the tracks stay bounded.
 TEST(ReplayTest, VsHeliosTracksOpponents) {

@@ -6,6 +6,7 @@
 #   ball_tracker            ball from (b), say messages and prediction
 #   player_tracker          teammates/opponents tracks and matching
 #   say_codec               our compact say messages (<= 10 chars)
+#   truth_substitution      research ablation: decide on parts of the ground truth
 #   perception_world_model  the WorldModel combining them
 #   world_trace             JSON-lines trace of the estimate (and truth)
 ss2d_library(ss2d_perception
@@ -16,6 +17,7 @@ ss2d_library(ss2d_perception
     ball_tracker.cc
     player_tracker.cc
     say_codec.cc
+    truth_substitution.cc
     perception_world_model.cc
     world_trace.cc
   DEPS ss2d_world ss2d_params ss2d_geom ss2d_proto absl::status absl::statusor absl::strings)

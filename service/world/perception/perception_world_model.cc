@@ -222,6 +222,9 @@ void PerceptionWorldModel::Finish() {
       p.type_id = our_types_[static_cast<size_t>(p.unum)];
     }
   }
+  if (options_.decide_on_truth.any() && truth_.has_fullstate()) {
+    SubstituteTruth(truth_.state(), options_.decide_on_truth, state_);
+  }
 
   const int max_count = options_.line_max_count;
   const double ball_x = state_.ball.pos_count < 1000 ? state_.ball.pos.x : 0.0;
@@ -249,6 +252,10 @@ const WorldState* PerceptionWorldModel::ground_truth() const {
 
 std::unique_ptr<WorldModel> MakePerceptionWorldModel() {
   return std::make_unique<PerceptionWorldModel>();
+}
+
+std::unique_ptr<WorldModel> MakePerceptionWorldModel(const PerceptionWorldModel::Options& options) {
+  return std::make_unique<PerceptionWorldModel>(options);
 }
 
 }  // namespace ss2d

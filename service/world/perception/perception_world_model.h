@@ -13,7 +13,9 @@
 //               goal_r_N); teammate: our SayCodec ball info (lower
 //               confidence, taken only when fresher than ours).
 //   fullstate   NOT used for the estimate; kept as ground_truth() (via a
-//               FullStateWorldModel) so it can be logged beside it.
+//               FullStateWorldModel) so it can be logged beside it, and
+//               for the research ablation Options::decide_on_truth
+//               (truth_substitution.h; off by default).
 // After each request the WorldState is rebuilt: self, ball, teammates,
 // opponents, offside line (max of the second-last opponent's x, the ball's x
 // and 0) and our defense line (min of our second-last player's x and the
@@ -33,6 +35,7 @@
 #include "service/world/perception/player_tracker.h"
 #include "service/world/perception/self_localizer.h"
 #include "service/world/perception/self_model.h"
+#include "service/world/perception/truth_substitution.h"
 #include "service/world/world_model.h"
 
 namespace ss2d {
@@ -45,6 +48,9 @@ class PerceptionWorldModel : public WorldModel {
     PlayerTracker::Options players;
     // Opponent tracks older than this do not count for the offside line.
     int line_max_count = 30;
+    // Parts of state() taken from the fullstate ground truth instead of the
+    // estimate (an ablation for research runs; none by default).
+    TruthParts decide_on_truth;
   };
 
   PerceptionWorldModel() : PerceptionWorldModel(Options{}) {}
@@ -93,6 +99,7 @@ class PerceptionWorldModel : public WorldModel {
 };
 
 std::unique_ptr<WorldModel> MakePerceptionWorldModel();
+std::unique_ptr<WorldModel> MakePerceptionWorldModel(const PerceptionWorldModel::Options& options);
 
 }  // namespace ss2d
 

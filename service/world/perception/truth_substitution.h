@@ -1,0 +1,50 @@
+// TruthSubstitution: an ablation for research runs -- which part of the
+// perceived world costs the team the most?
+//
+// When the server also sends `fullstate` (server::fullstate_l/_r) to a
+// session in perception mode, the perception model keeps it as ground truth
+// (WorldModel::ground_truth) and, by default, never decides on it. With
+// TruthParts set, the chosen parts of the decision's WorldState are taken from
+// that ground truth instead of from the perception estimate, while every
+// tracker keeps running on what the player perceives:
+//   self       position, velocity, body and neck angles
+//   ball       position and velocity (pos_count / vel_count 0)
+//   teammates  every teammate (without self), with uniform numbers and types
+//   opponents  every opponent, with uniform numbers and types
+// The offside and defense lines are then computed from the substituted state.
+// The substitution happens only when the truth is of the same cycle as the
+// estimate; otherwise the estimate is left alone.
+//
+// ParseTruthParts reads a comma-separated list of the part names above, or
+// "all", or "" (none); anything else is an InvalidArgument error naming it.
+#ifndef SS2D_SERVICE_WORLD_PERCEPTION_TRUTH_SUBSTITUTION_H_
+#define SS2D_SERVICE_WORLD_PERCEPTION_TRUTH_SUBSTITUTION_H_
+
+#include <string>
+#include <string_view>
+
+#include "absl/status/statusor.h"
+#include "service/world/world_state.h"
+
+namespace ss2d {
+
+struct TruthParts {
+  bool self = false;
+  bool ball = false;
+  bool teammates = false;
+  bool opponents = false;
+
+  bool any() const { return self || ball || teammates || opponents; }
+  // The parts as ParseTruthParts reads them ("" when none).
+  std::string ToString() const;
+};
+
+absl::StatusOr<TruthParts> ParseTruthParts(std::string_view text);
+
+// Replaces the parts of `state` that `parts` names with `truth`'s. Returns
+// false (and changes nothing) when `truth` is of another cycle.
+bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldState& state);
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_WORLD_PERCEPTION_TRUTH_SUBSTITUTION_H_
