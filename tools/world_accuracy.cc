@@ -179,7 +179,8 @@ absl::StatusOr<TraceLine> ParseTraceLine(std::string_view line) {
   if (!Integer(&root, "cycle", &t.cycle) || !SideOf(&root, &t.side) ||
       !Integer(&root, "unum", &t.unum) || !Number(self, "x", &t.self_x) ||
       !Number(self, "y", &t.self_y) || !Number(ball, "x", &t.ball_x) ||
-      !Number(ball, "y", &t.ball_y) || !Integer(ball, "pos_count", &t.ball_pos_count) ||
+      !Number(ball, "y", &t.ball_y) || !Number(ball, "vx", &t.ball_vx) ||
+      !Number(ball, "vy", &t.ball_vy) || !Integer(ball, "pos_count", &t.ball_pos_count) ||
       players == nullptr || players->kind != Json::kArray) {
     return absl::InvalidArgumentError("trace line lacks cycle/side/unum/self/ball/players");
   }
@@ -293,7 +294,11 @@ void Accumulator::Add(const TraceLine& line) {
       {self_err, static_cast<double>(line.cycle), static_cast<double>(line.unum)});
   const double ball_err = Dist(line.ball_x, line.ball_y, show.ball.x, show.ball.y);
   ball_all_.push_back(ball_err);
+  const double vel_err = Dist(line.ball_vx, line.ball_vy, show.ball.vx, show.ball.vy);
+  ball_vel_all_.push_back(vel_err);
+  if (Dist(show.ball.vx, show.ball.vy, 0.0, 0.0) >= 1.0) ball_vel_fast_.push_back(vel_err);
   if (line.ball_pos_count == 0) {
+    ball_vel_seen_.push_back(vel_err);
     ball_seen_.push_back(ball_err);
     const double true_dist = Dist(show.ball.x, show.ball.y, me->x, me->y);
     ball_seen_dist_[static_cast<size_t>(DistBand(true_dist))].push_back(ball_err);
@@ -316,6 +321,9 @@ Report Accumulator::Finish() const {
   r.ball_seen = Summarize(ball_seen_);
   r.ball_all = Summarize(ball_all_);
   r.ball_seen_rel = Summarize(ball_seen_rel_);
+  r.ball_vel_seen = Summarize(ball_vel_seen_);
+  r.ball_vel_all = Summarize(ball_vel_all_);
+  r.ball_vel_fast = Summarize(ball_vel_fast_);
   for (size_t b = 0; b < kDistBands; ++b) r.ball_seen_by_dist[b] = Summarize(ball_seen_dist_[b]);
   for (size_t b = 0; b < kBuckets; ++b) {
     r.teammates[b] = Summarize(mates_[b]);
@@ -371,6 +379,11 @@ std::string ReportText(const Report& r) {
              r.ball_seen_by_dist[static_cast<size_t>(b)], &out);
   }
   StatText("ball seen, rel. to self", r.ball_seen_rel, &out);
+  out += "ball velocity error [m/cycle]:\n";
+  StatText("ball seen (pos_count 0)", r.ball_vel_seen, &out);
+  StatText("ball all", r.ball_vel_all, &out);
+  StatText("ball all, true speed >= 1", r.ball_vel_fast, &out);
+  out += "position error [m]:\n";
   for (int b = 0; b < kBuckets; ++b) {
     StatText(absl::StrCat("teammates pos_count ", BucketName(b)),
              r.teammates[static_cast<size_t>(b)], &out);
@@ -403,6 +416,12 @@ std::string ReportJson(const Report& r) {
   StatJson("ball_all", r.ball_all, &out);
   out += ",";
   StatJson("ball_seen_rel", r.ball_seen_rel, &out);
+  out += ",";
+  StatJson("ball_vel_seen", r.ball_vel_seen, &out);
+  out += ",";
+  StatJson("ball_vel_all", r.ball_vel_all, &out);
+  out += ",";
+  StatJson("ball_vel_fast", r.ball_vel_fast, &out);
   out += ",\"ball_seen_by_dist\":{";
   for (int b = 0; b < kDistBands; ++b) {
     if (b > 0) out += ",";

@@ -20,6 +20,10 @@
 // >= 40 m), and the error of the ball relative to self (estimated ball -
 // estimated self against true ball - true self), which leaves out the
 // self-localization error.
+//
+// Ball velocity error (m/cycle, |estimated - true velocity|): seen this
+// cycle, overall, and overall while the true ball moves at >= 1 m/cycle
+// (a kicked ball, where intercepts are decided).
 #ifndef SS2D_TOOLS_WORLD_ACCURACY_H_
 #define SS2D_TOOLS_WORLD_ACCURACY_H_
 
@@ -50,6 +54,8 @@ struct TraceLine {
   double self_y = 0.0;
   double ball_x = 0.0;
   double ball_y = 0.0;
+  double ball_vx = 0.0;
+  double ball_vy = 0.0;
   int ball_pos_count = 0;
   std::vector<TracePlayer> players;
 };
@@ -107,6 +113,10 @@ struct Report {
   // Seen ball by true distance band, and relative to self.
   std::array<Stat, kDistBands> ball_seen_by_dist;
   Stat ball_seen_rel;
+  // Ball velocity error: seen this cycle, overall, true speed >= 1.
+  Stat ball_vel_seen;
+  Stat ball_vel_all;
+  Stat ball_vel_fast;
   std::array<Stat, kBuckets> teammates;
   std::array<Stat, kBuckets> opponents;
   IdentityCount identity;
@@ -126,6 +136,7 @@ class Accumulator {
   const rcg::Log* log_;
   Report counts_;
   std::vector<double> self_, ball_seen_, ball_all_, ball_seen_rel_;
+  std::vector<double> ball_vel_seen_, ball_vel_all_, ball_vel_fast_;
   std::array<std::vector<double>, kDistBands> ball_seen_dist_;
   std::array<std::vector<double>, kBuckets> mates_, opps_;
   std::vector<std::array<double, 3>> self_errors_;

@@ -376,6 +376,33 @@ TEST_F(SkillsTest, ViewKeepsTheBallInSightAndNarrowsNearIt) {
   EXPECT_FALSE(again.change_view.has_value());
 }
 
+TEST_F(SkillsTest, ViewNarrowsWhileTheBallIsContestedWithinReach) {
+  // The ball 16 m away, standing: normal view unless it is contested.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {16.0, 0.0});
+  ViewOptions options;
+  options.contest_narrow_dist = 20.0;
+  options.contest_player_dist = 5.0;
+  {
+    DecisionContext ctx(w, models_);
+    EXPECT_EQ(ViewControl(options).ChooseWidth(ctx), ViewWidthCmd::kNormal);
+  }
+  // An opponent 2 m from it: narrow (a kick there is seen next cycle).
+  w.opponents.push_back(Player(false, 9, {18.0, 0.0}));
+  {
+    DecisionContext ctx(w, models_);
+    EXPECT_EQ(ViewControl(options).ChooseWidth(ctx), ViewWidthCmd::kNarrow);
+    // Off by default.
+    EXPECT_EQ(ViewControl().ChooseWidth(ctx), ViewWidthCmd::kNormal);
+  }
+  // Contested, but 30 m away: normal.
+  w.ball.pos = Vector2D(30.0, 0.0);
+  w.opponents.back().pos = Vector2D(31.0, 0.0);
+  {
+    DecisionContext ctx(w, models_);
+    EXPECT_EQ(ViewControl(options).ChooseWidth(ctx), ViewWidthCmd::kNormal);
+  }
+}
+
 TEST_F(SkillsTest, SayTellsTheKickedBall) {
   WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.5, 0.0});
   DecisionContext ctx(w, models_);

@@ -151,6 +151,41 @@ TEST(AccumulatorTest, AlignsTraceCycleWithShowAndSkipsStoppages) {
   EXPECT_NEAR(r.ball_seen_rel.max, std::hypot(0.3, 0.4), 1e-9);
 }
 
+TEST(AccumulatorTest, BallVelocityErrorSeenOverallAndFast) {
+  rcg::Log log = *rcg::ParseRcg(
+      "ULG6\n"
+      "(playmode 1 play_on)\n"
+      "(show 1 ((b) 0 0 1.5 0) ((l 1) 0 0x1 -10 0 0 0 0 0 (v h 90) (s 8000 1 1 130600) "
+      "(c 0 0 0 0 0 0 0 0 0 0 0 0)))\n"
+      "(show 2 ((b) 1.5 0 0.2 0) ((l 1) 0 0x1 -10 0 0 0 0 0 (v h 90) (s 8000 1 1 130600) "
+      "(c 0 0 0 0 0 0 0 0 0 0 0 0)))\n");
+  Accumulator acc(&log);
+  TraceLine fast;  // seen, 0.3 m/cycle too slow on a 1.5 m/cycle ball
+  fast.cycle = 1;
+  fast.side = 'l';
+  fast.unum = 1;
+  fast.self_x = -10.0;
+  fast.ball_vx = 1.2;
+  fast.ball_pos_count = 0;
+  acc.Add(fast);
+  TraceLine slow = fast;  // unseen, 0.1 m/cycle off on a slow ball
+  slow.cycle = 2;
+  slow.ball_x = 1.5;
+  slow.ball_vx = 0.2;
+  slow.ball_vy = 0.1;
+  slow.ball_pos_count = 2;
+  acc.Add(slow);
+  const Report r = acc.Finish();
+  EXPECT_EQ(r.ball_vel_seen.n, 1u);
+  EXPECT_NEAR(r.ball_vel_seen.max, 0.3, 1e-9);
+  EXPECT_EQ(r.ball_vel_all.n, 2u);
+  EXPECT_NEAR(r.ball_vel_all.max, 0.3, 1e-9);
+  EXPECT_EQ(r.ball_vel_fast.n, 1u);
+  EXPECT_NEAR(r.ball_vel_fast.p50, 0.3, 1e-9);
+  EXPECT_NE(ReportJson(r).find("\"ball_vel_fast\":{\"n\":1"), std::string::npos);
+  EXPECT_NE(ReportText(r).find("true speed >= 1"), std::string::npos);
+}
+
 TEST(DistBandTest, Boundaries) {
   EXPECT_EQ(DistBand(0.0), 0);
   EXPECT_EQ(DistBand(4.99), 0);

@@ -20,8 +20,26 @@ double ViewHalfAngle(ViewWidthCmd w) {
 }
 
 ViewWidthCmd ViewControl::ChooseWidth(const DecisionContext& ctx) const {
-  const double d = ctx.self().pos.Dist(ctx.ball().pos);
-  return d < options_.narrow_ball_dist ? ViewWidthCmd::kNarrow : ViewWidthCmd::kNormal;
+  const Vector2D& ball = ctx.ball().pos;
+  const double d = ctx.self().pos.Dist(ball);
+  if (d < options_.narrow_ball_dist) return ViewWidthCmd::kNarrow;
+  if (options_.contest_narrow_dist <= 0.0) return ViewWidthCmd::kNormal;
+  // The ball where the first player of either team reaches it.
+  const InterceptTable& table = ctx.intercept();
+  const int reach =
+      std::min({table.self().cycles, table.teammate_cycles(), table.opponent_cycles()});
+  const Vector2D reach_point = reach < InterceptResult::kNever
+                                   ? ctx.models().ball().FuturePos(ball, ctx.ball().vel, reach)
+                                   : ball;
+  const Vector2D eye = ctx.self().pos + ctx.self().vel;
+  if (eye.Dist(reach_point) >= options_.contest_narrow_dist) return ViewWidthCmd::kNormal;
+  const double near = options_.contest_player_dist;
+  for (const std::vector<PlayerState>* team : {&ctx.world().teammates, &ctx.world().opponents}) {
+    for (const PlayerState& p : *team) {
+      if (p.pos.Dist(ball) < near) return ViewWidthCmd::kNarrow;
+    }
+  }
+  return ViewWidthCmd::kNormal;
 }
 
 void ViewControl::Apply(const DecisionContext& ctx, const std::vector<LookTarget>& extra,

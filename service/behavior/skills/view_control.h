@@ -8,8 +8,10 @@
 // view width, minus a margin) holds the most worth wins; the ball is
 // always kept in view when it is close. The view is narrow when the ball
 // is close (one see per cycle in synch mode, 60 deg) and normal otherwise
-// (every second cycle, 120 deg). Stateful only to avoid resending the same
-// change_view; one per player; not thread-safe.
+// (every second cycle, 120 deg); with contest_narrow_dist set, also narrow
+// while the ball is contested within that distance (a player of either team
+// within contest_player_dist of it), so a kick there is seen the next cycle. Stateful only to avoid
+// resending the same change_view; one per player; not thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_SKILLS_VIEW_CONTROL_H_
 #define SS2D_SERVICE_BEHAVIOR_SKILLS_VIEW_CONTROL_H_
 
@@ -46,6 +48,11 @@ struct ViewOptions {
   double neck_step = 10.0;
   // Re-send the view width this often even when unchanged (cycles).
   int resend_view_cycles = 50;
+  // Also narrow when the ball's reach point (where the first player of
+  // either team gets it) is closer than this (metres) and some player is
+  // within contest_player_dist of the ball (0: off; helios-base: 20 / 5).
+  double contest_narrow_dist = 0.0;
+  double contest_player_dist = 5.0;
 };
 
 class ViewControl {
