@@ -10,6 +10,7 @@
 
 #include "client-agent/protocol/server_message_parser.h"
 #include "service/world/perception/perception_world_model.h"
+#include "service/world/perception/truth_substitution.h"
 #include "service/world/perception/world_trace.h"
 
 namespace ss2d {
@@ -144,6 +145,43 @@ TEST(ReplayTest, DecideOnTruthReplacesOnlyTheChosenParts) {
   EXPECT_GT(ball_differs, 0) << "the estimate never differed from the truth: nothing was shown";
 }
 
+TEST(TruthPartsTest, OpponentTypesComeByUnumOrFromTheNearestTrueOpponent) {
+  WorldState truth;
+  truth.cycle = 7;
+  PlayerState a;
+  a.unum = 4;
+  a.type_id = 3;
+  a.pos = Vector2D(10.0, 0.0);
+  PlayerState b = a;
+  b.unum = 9;
+  b.type_id = 5;
+  b.pos = Vector2D(20.0, 5.0);
+  truth.opponents = {a, b};
+  WorldState est;
+  est.cycle = 7;
+  PlayerState known = a;  // unum 4, far from its true place: still type 3
+  known.type_id = 0;
+  known.pos = Vector2D(0.0, 0.0);
+  PlayerState anonymous;  // no unum, 1 m from 9: type 5
+  anonymous.pos = Vector2D(21.0, 5.0);
+  PlayerState ghost;  // no unum, nobody within 3 m: unchanged
+  ghost.pos = Vector2D(-30.0, 0.0);
+  est.opponents = {known, anonymous, ghost};
+  TruthParts parts;
+  parts.opponent_types = true;
+  ASSERT_TRUE(SubstituteTruth(truth, parts, est));
+  EXPECT_EQ(est.opponents[0].type_id, 3);
+  EXPECT_EQ(est.opponents[0].pos.x, 0.0);  // positions stay the estimate
+  EXPECT_EQ(est.opponents[1].type_id, 5);
+  EXPECT_EQ(est.opponents[2].type_id, 0);
+  // Truth of another cycle: nothing changes.
+  est.opponents[2].type_id = 0;
+  truth.cycle = 8;
+  est.opponents[0].type_id = 0;
+  EXPECT_FALSE(SubstituteTruth(truth, parts, est));
+  EXPECT_EQ(est.opponents[0].type_id, 0);
+}
+
 TEST(TruthPartsTest, ParsesNamesAndRejectsUnknownOnes) {
   absl::StatusOr<TruthParts> none = ParseTruthParts("");
   ASSERT_TRUE(none.ok());
@@ -159,6 +197,8 @@ TEST(TruthPartsTest, ParsesNamesAndRejectsUnknownOnes) {
   absl::StatusOr<TruthParts> bad = ParseTruthParts("ball,referee");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_TRUE(ParseTruthParts("opponent_types")->opponent_types);
+  EXPECT_FALSE(ParseTruthParts("all")->opponent_types);
   EXPECT_NE(bad.status().message().find("referee"), std::string::npos);
 }
 

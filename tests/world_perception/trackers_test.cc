@@ -84,6 +84,44 @@ TEST(BallTrackerTest, PositionAndVelocityFromRandomSees) {
   EXPECT_LT(Percentile(vel_err, 0.95), 0.25);
 }
 
+TEST(BallTrackerTest, OwnKickIsPredictedAndACloseSeeWithoutVelocityKeepsIt) {
+  ServerParam sp;
+  const PlayerType type;
+  const KickModel model(sp, type);
+  BallTracker bt;
+  brain::v1::SeenBall b;
+  b.set_in_view(true);
+  b.set_distance(0.6);
+  b.set_direction(0.0);
+  b.set_dist_change(0.0);
+  b.set_dir_change(0.0);
+  bt.OnSee(b, {0, 0}, 0.0, {}, sp);
+  ASSERT_NEAR(bt.state().vel.Length(), 0.0, 1e-6);
+  // Kick straight ahead at full power: the expected velocity, then the move.
+  const KickCommand cmd{100.0, 0.0};
+  const KickGeometry g{{0, 0}, 0.0, bt.state().pos, bt.state().vel};
+  const Vector2D expected = model.BallVelAfterKick(g, cmd);
+  ASSERT_GT(expected.x, 1.0);
+  bt.OnOwnKick(model, {0, 0}, 0.0, cmd);
+  bt.Predict(sp, true);
+  EXPECT_NEAR(bt.state().vel.x, expected.x * sp.ball_decay, 0.02);
+  EXPECT_NEAR(bt.state().pos.x, 0.6 + expected.x, 0.02);
+  // A close see outside the view cone gives the position only: the kicked
+  // velocity stays.
+  brain::v1::SeenBall close;
+  close.set_in_view(false);
+  close.set_distance(0.6 + expected.x);
+  close.set_direction(0.0);
+  bt.OnSee(close, {0, 0}, 0.0, {}, sp);
+  EXPECT_NEAR(bt.state().vel.x, expected.x * sp.ball_decay, 0.1);
+  // A ball out of reach is not kicked.
+  BallTracker far;
+  b.set_distance(5.0);
+  far.OnSee(b, {0, 0}, 0.0, {}, sp);
+  far.OnOwnKick(model, {0, 0}, 0.0, cmd);
+  EXPECT_NEAR(far.state().vel.Length(), 0.0, 1e-6);
+}
+
 TEST(BallTrackerTest, PredictsWithDecayAndAges) {
   ServerParam sp;
   BallTracker bt;

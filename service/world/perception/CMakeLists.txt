@@ -20,4 +20,4 @@ ss2d_library(ss2d_perception
     truth_substitution.cc
     perception_world_model.cc
     world_trace.cc
-  DEPS ss2d_world ss2d_params ss2d_geom ss2d_proto absl::status absl::statusor absl::strings)
+  DEPS ss2d_world ss2d_physics ss2d_params ss2d_geom ss2d_proto absl::status absl::statusor absl::strings)

@@ -28,6 +28,19 @@ void BallTracker::Predict(const ServerParam& sp, bool moving) {
   heard_valid_ = false;
 }
 
+void BallTracker::OnOwnKick(const KickModel& model, const Vector2D& self_pos, double body,
+                            const KickCommand& cmd) {
+  if (state_.pos_count >= 1000) return;
+  KickGeometry g{self_pos, body, state_.pos, state_.vel};
+  if (!model.Kickable(self_pos, state_.pos)) return;
+  state_.vel = model.BallVelAfterKick(g, cmd);
+  for (Sample& s : samples_) {
+    g.ball_pos = s.pos;
+    g.ball_vel = s.vel;
+    s.vel = model.BallVelAfterKick(g, cmd);
+  }
+}
+
 void BallTracker::QuantDistInterval(double reported, double step, double* lo, double* hi) {
   // The log-quantized value exp(k * step) must round (0.1) to `reported`:
   // exp(k * step) in [reported - 0.05, reported + 0.05].

@@ -11,7 +11,12 @@
 // positions.
 //
 // Prediction per step: pos += vel, vel *= ball_decay; pos_count/vel_count
-// grow. Heard ball info replaces ours only when it is fresher. A heard
+// grow. Our own kick (OnOwnKick, from the command sent) is applied first:
+// vel = ApplyAccel(vel, accel) with the accel the noise-free KickModel gives
+// for each hypothesis' position, as the server does before the move; the
+// kick noise (kick_rand) is left to the next see. Without it, a ball we
+// kicked and then see only as a close `(B)` (no DistChg) kept its pre-kick
+// velocity. Heard ball info replaces ours only when it is fresher. A heard
 // report that carries the sender's distance to the ball is also a
 // constraint for this cycle's see: the ball is within
 //   heard_radius_base + heard_radius_per_m * sender_dist
@@ -51,6 +56,7 @@
 #include <vector>
 
 #include "service/params/server_param.h"
+#include "service/physics/kick_model.h"
 #include "service/world/world_state.h"
 #include "ss2d/brain/v1/sensors.pb.h"
 
@@ -120,6 +126,12 @@ class BallTracker {
   void OnSee(const brain::v1::SeenBall& ball, const Vector2D& self_pos, double face,
              const Vector2D& self_vel, const ServerParam& sp,
              const std::optional<Vector2D>& focus_point = std::nullopt);
+
+  // Our kick `cmd` from `self_pos` facing `body` (our frame, the decision's
+  // estimate), to be applied in the next Predict. Nothing when the ball is
+  // not kickable in the estimate or never seen.
+  void OnOwnKick(const KickModel& model, const Vector2D& self_pos, double body,
+                 const KickCommand& cmd);
 
   // The distance the server reports for true distance `d` and focus
   // distance `f` (before the final 0.1 rounding), with log step `step`.

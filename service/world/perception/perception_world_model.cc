@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <string_view>
+#include <variant>
 
 #include "service/world/param_convert.h"
 #include "service/world/perception/say_codec.h"
@@ -208,6 +209,12 @@ void PerceptionWorldModel::OnHear(const brain::v1::Hear& hear) {
 }
 
 void PerceptionWorldModel::OnCommandsSent(const PlayerCommands& commands) {
+  const KickCmd* kick = std::get_if<KickCmd>(&commands.body);
+  if (options_.predict_own_kick && kick != nullptr && self_.state().localized && moving()) {
+    const KickModel model(params_.server, self_type());
+    ball_.OnOwnKick(model, self_.state().pos, self_.state().body,
+                    KickCommand{kick->power, kick->direction});
+  }
   self_.OnCommandsSent(commands);
 }
 

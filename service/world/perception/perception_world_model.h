@@ -48,6 +48,9 @@ class PerceptionWorldModel : public WorldModel {
     PlayerTracker::Options players;
     // Opponent tracks older than this do not count for the offside line.
     int line_max_count = 30;
+    // Apply our own kick commands to the ball's prediction
+    // (BallTracker::OnOwnKick).
+    bool predict_own_kick = true;
     // Parts of state() taken from the fullstate ground truth instead of the
     // estimate (an ablation for research runs; none by default).
     TruthParts decide_on_truth;

@@ -15,6 +15,7 @@ std::string TruthParts::ToString() const {
   if (ball) names.push_back("ball");
   if (teammates) names.push_back("teammates");
   if (opponents) names.push_back("opponents");
+  if (opponent_types) names.push_back("opponent_types");
   return absl::StrJoin(names, ",");
 }
 
@@ -34,9 +35,12 @@ absl::StatusOr<TruthParts> ParseTruthParts(std::string_view text) {
       parts.teammates = true;
     } else if (name == "opponents") {
       parts.opponents = true;
+    } else if (name == "opponent_types") {
+      parts.opponent_types = true;
     } else {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "truth part '", name, "': expected self, ball, teammates, opponents or all"));
+      return absl::InvalidArgumentError(
+          absl::StrCat("truth part '", name,
+                       "': expected self, ball, teammates, opponents, opponent_types or all"));
     }
   }
   return parts;
@@ -54,7 +58,25 @@ bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldStat
   }
   if (parts.ball) state.ball = truth.ball;
   if (parts.teammates) state.teammates = truth.teammates;
-  if (parts.opponents) state.opponents = truth.opponents;
+  if (parts.opponents) {
+    state.opponents = truth.opponents;
+  } else if (parts.opponent_types) {
+    for (PlayerState& o : state.opponents) {
+      const PlayerState* match = nullptr;
+      double best = 3.0;
+      for (const PlayerState& t : truth.opponents) {
+        if (o.unum > 0 ? t.unum == o.unum : t.pos.Dist(o.pos) < best) {
+          match = &t;
+          if (o.unum > 0) break;
+          best = t.pos.Dist(o.pos);
+        }
+      }
+      if (match != nullptr) {
+        o.type_id = match->type_id;
+        o.goalie = match->goalie;
+      }
+    }
+  }
   return true;
 }
 

@@ -11,12 +11,16 @@
 //   ball       position and velocity (pos_count / vel_count 0)
 //   teammates  every teammate (without self), with uniform numbers and types
 //   opponents  every opponent, with uniform numbers and types
+//   opponent_types  only the player type (and goalie flag) of each
+//              estimated opponent: by uniform number, else from the nearest
+//              true opponent within 3 m (a player never learns them from
+//              the server; helios-base's coach tells its players)
 // The offside and defense lines are then computed from the substituted state.
 // The substitution happens only when the truth is of the same cycle as the
 // estimate; otherwise the estimate is left alone.
 //
 // ParseTruthParts reads a comma-separated list of the part names above, or
-// "all", or "" (none); anything else is an InvalidArgument error naming it.
+// "all" (the first four), or "" (none); anything else is an InvalidArgument error naming it.
 #ifndef SS2D_SERVICE_WORLD_PERCEPTION_TRUTH_SUBSTITUTION_H_
 #define SS2D_SERVICE_WORLD_PERCEPTION_TRUTH_SUBSTITUTION_H_
 
@@ -33,8 +37,9 @@ struct TruthParts {
   bool ball = false;
   bool teammates = false;
   bool opponents = false;
+  bool opponent_types = false;
 
-  bool any() const { return self || ball || teammates || opponents; }
+  bool any() const { return self || ball || teammates || opponents || opponent_types; }
   // The parts as ParseTruthParts reads them ("" when none).
   std::string ToString() const;
 };
