@@ -122,6 +122,23 @@ TEST(BallTrackerTest, OwnKickIsPredictedAndACloseSeeWithoutVelocityKeepsIt) {
   EXPECT_NEAR(far.state().vel.Length(), 0.0, 1e-6);
 }
 
+TEST(BallTrackerTest, CollisionWithUsPushesTheBallOutAndReversesIt) {
+  ServerParam sp;
+  BallTracker bt;
+  brain::v1::SeenBall b;
+  b.set_in_view(true);
+  b.set_distance(2.0);
+  b.set_direction(0.0);
+  b.set_dist_change(-1.5);
+  b.set_dir_change(0.0);
+  bt.OnSee(b, {0, 0}, 0.0, {}, sp);
+  bt.Predict(sp, true);  // predicted through us: x 0.5, vel -1.41
+  ASSERT_LT(bt.state().pos.x, 0.6);
+  bt.OnCollision({0, 0}, 0.385);
+  EXPECT_NEAR(bt.state().pos.x, 0.385, 1e-6);
+  EXPECT_NEAR(bt.state().vel.x, 0.141, 1e-3);
+}
+
 TEST(BallTrackerTest, PredictsWithDecayAndAges) {
   ServerParam sp;
   BallTracker bt;

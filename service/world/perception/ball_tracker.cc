@@ -41,6 +41,17 @@ void BallTracker::OnOwnKick(const KickModel& model, const Vector2D& self_pos, do
   }
 }
 
+void BallTracker::OnCollision(const Vector2D& self_pos, double radius) {
+  if (state_.pos_count >= 1000) return;
+  const auto push = [&](Vector2D& pos, Vector2D& vel) {
+    const Vector2D away = pos - self_pos;
+    pos = self_pos + (away.Length() > 1e-6 ? away.WithLength(radius) : Vector2D(radius, 0.0));
+    vel *= -0.1;
+  };
+  push(state_.pos, state_.vel);
+  for (Sample& s : samples_) push(s.pos, s.vel);
+}
+
 void BallTracker::QuantDistInterval(double reported, double step, double* lo, double* hi) {
   // The log-quantized value exp(k * step) must round (0.1) to `reported`:
   // exp(k * step) in [reported - 0.05, reported + 0.05].

@@ -133,6 +133,12 @@ class BallTracker {
   void OnOwnKick(const KickModel& model, const Vector2D& self_pos, double body,
                  const KickCommand& cmd);
 
+  // sense_body said the ball collided with us in the last step: the server
+  // pushed it out to `radius` (player_size + ball_size) from `self_pos`
+  // (our new position) and reversed its velocity (v *= -0.1), so the
+  // prediction of every hypothesis is corrected the same way.
+  void OnCollision(const Vector2D& self_pos, double radius);
+
   // The distance the server reports for true distance `d` and focus
   // distance `f` (before the final 0.1 rounding), with log step `step`.
   static double ObservedDist(double d, double f, double step);

@@ -158,6 +158,9 @@ void PerceptionWorldModel::OnSenseBody(const brain::v1::SenseBody& sb) {
   ball_.Predict(params_.server, mv);
   players_.Predict(params_.server, mv);
   self_.OnSenseBody(sb, self_type(), params_.server, mv);
+  if (mv && sb.collision_ball() && self_.state().localized) {
+    ball_.OnCollision(self_.state().pos, self_type().player_size + params_.server.ball_size);
+  }
 }
 
 void PerceptionWorldModel::OnSee(const brain::v1::See& see) {
