@@ -45,6 +45,7 @@
 #include "absl/flags/parse.h"
 #include "absl/strings/str_cat.h"
 #include "absl/synchronization/mutex.h"
+#include "bench/port_file.h"
 #include "client-agent/protocol/server_message_parser.h"
 #include "client-agent/runtime/brain_client.h"
 #include "grpcpp/grpcpp.h"
@@ -124,17 +125,8 @@ class FakeBrainProcess {
     pid_t pid = 0;
     if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return nullptr;
     auto brain = std::unique_ptr<FakeBrainProcess>(new FakeBrainProcess(pid));
-    for (int i = 0; i < 100; ++i) {
-      std::ifstream in(port_file);
-      int port = 0;
-      if (in >> port && port > 0) {
-        brain->port_ = port;
-        std::filesystem::remove(port_file);
-        return brain;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    return nullptr;
+    brain->port_ = ss2d::bench::WaitForPortFile(port_file, 100, std::chrono::milliseconds(50));
+    return brain->port_ > 0 ? std::move(brain) : nullptr;
   }
   ~FakeBrainProcess() {
     kill(pid_, SIGTERM);

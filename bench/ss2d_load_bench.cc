@@ -54,6 +54,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
+#include "bench/port_file.h"
 #include "grpcpp/grpcpp.h"
 #include "service/serving/recording_reader.h"
 #include "ss2d/brain/v1/admin.grpc.pb.h"
@@ -127,16 +128,8 @@ class BrainProcess {
       return nullptr;
     }
     auto brain = std::unique_ptr<BrainProcess>(new BrainProcess(pid));
-    for (int i = 0; i < 100; ++i) {
-      std::ifstream in(port_file);
-      int port = 0;
-      if (in >> port && port > 0) {
-        brain->port_ = port;
-        std::filesystem::remove(port_file);
-        return brain;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
+    brain->port_ = ss2d::bench::WaitForPortFile(port_file, 100, std::chrono::milliseconds(100));
+    if (brain->port_ > 0) return brain;
     std::fprintf(stderr, "ss2d_load_bench: the brain did not report its port\n");
     return nullptr;
   }

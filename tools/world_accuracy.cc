@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
@@ -409,19 +410,19 @@ std::string ReportText(const Report& r) {
 std::string ReportJson(const Report& r) {
   std::string out = "{";
   absl::StrAppendFormat(&out, "\"lines\":%d,\"lines_scored\":%d,", r.lines, r.lines_scored);
-  StatJson("self", r.self, &out);
-  out += ",";
-  StatJson("ball_seen", r.ball_seen, &out);
-  out += ",";
-  StatJson("ball_all", r.ball_all, &out);
-  out += ",";
-  StatJson("ball_seen_rel", r.ball_seen_rel, &out);
-  out += ",";
-  StatJson("ball_vel_seen", r.ball_vel_seen, &out);
-  out += ",";
-  StatJson("ball_vel_all", r.ball_vel_all, &out);
-  out += ",";
-  StatJson("ball_vel_fast", r.ball_vel_fast, &out);
+  const std::pair<const char*, const Stat*> headline[] = {
+      {"self", &r.self},
+      {"ball_seen", &r.ball_seen},
+      {"ball_all", &r.ball_all},
+      {"ball_seen_rel", &r.ball_seen_rel},
+      {"ball_vel_seen", &r.ball_vel_seen},
+      {"ball_vel_all", &r.ball_vel_all},
+      {"ball_vel_fast", &r.ball_vel_fast},
+  };
+  for (size_t i = 0; i < std::size(headline); ++i) {
+    if (i > 0) out += ",";
+    StatJson(headline[i].first, *headline[i].second, &out);
+  }
   out += ",\"ball_seen_by_dist\":{";
   for (int b = 0; b < kDistBands; ++b) {
     if (b > 0) out += ",";
