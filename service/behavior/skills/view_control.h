@@ -10,8 +10,9 @@
 // is close (one see per cycle in synch mode, 60 deg) and normal otherwise
 // (every second cycle, 120 deg); with contest_narrow_dist set, also narrow
 // while the ball is contested within that distance (a player of either team
-// within contest_player_dist of it), so a kick there is seen the next cycle. Stateful only to avoid
-// resending the same change_view; one per player; not thread-safe.
+// within contest_player_dist of it), so a kick there is seen the next
+// cycle. Stateful only to avoid resending the same change_view; one per
+// player; not thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_SKILLS_VIEW_CONTROL_H_
 #define SS2D_SERVICE_BEHAVIOR_SKILLS_VIEW_CONTROL_H_
 

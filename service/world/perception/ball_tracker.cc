@@ -31,8 +31,8 @@ void BallTracker::Predict(const ServerParam& sp, bool moving) {
 void BallTracker::OnOwnKick(const KickModel& model, const Vector2D& self_pos, double body,
                             const KickCommand& cmd) {
   if (state_.pos_count >= 1000) return;
-  KickGeometry g{self_pos, body, state_.pos, state_.vel};
   if (!model.Kickable(self_pos, state_.pos)) return;
+  KickGeometry g{self_pos, body, state_.pos, state_.vel};
   state_.vel = model.BallVelAfterKick(g, cmd);
   for (Sample& s : samples_) {
     g.ball_pos = s.pos;

@@ -128,8 +128,10 @@ class BallTracker {
              const std::optional<Vector2D>& focus_point = std::nullopt);
 
   // Our kick `cmd` from `self_pos` facing `body` (our frame, the decision's
-  // estimate), to be applied in the next Predict. Nothing when the ball is
-  // not kickable in the estimate or never seen.
+  // estimate): the velocity of the estimate and of every hypothesis becomes
+  // the one right after the kick, so the next Predict moves the kicked
+  // ball. Nothing when the ball is not kickable in the estimate or never
+  // seen.
   void OnOwnKick(const KickModel& model, const Vector2D& self_pos, double body,
                  const KickCommand& cmd);
 

@@ -3,8 +3,9 @@
 //
 // Per message (Update feeds a request's messages in arrival order):
 //   sense_body  one simulation step: the ball and player tracks are
-//               predicted with decay (and our own last kick, and a reported
-//               collision with the ball), the self model dead-reckons (turn/move
+//               predicted with decay (the ball with our own kick, which
+//               OnCommandsSent applied, and a reported collision with us),
+//               the self model dead-reckons (turn/move
 //               from the last commands, position from the reported speed),
 //               neck, stamina and view width are taken.
 //   see         SelfLocalizer gives position and face (global frame,

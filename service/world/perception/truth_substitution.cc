@@ -8,6 +8,29 @@
 #include "absl/strings/strip.h"
 
 namespace ss2d {
+namespace {
+
+// The true opponent an estimated one stands for: the same unum when it is
+// known, else the nearest within 3 m; nullptr when there is none.
+const PlayerState* TrueOpponentOf(const PlayerState& estimated,
+                                  const std::vector<PlayerState>& truth) {
+  const PlayerState* best = nullptr;
+  double best_dist = 3.0;
+  for (const PlayerState& t : truth) {
+    if (estimated.unum > 0) {
+      if (t.unum == estimated.unum) return &t;
+      continue;
+    }
+    const double d = t.pos.Dist(estimated.pos);
+    if (d < best_dist) {
+      best_dist = d;
+      best = &t;
+    }
+  }
+  return best;
+}
+
+}  // namespace
 
 std::string TruthParts::ToString() const {
   std::vector<std::string> names;
@@ -62,18 +85,9 @@ bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldStat
     state.opponents = truth.opponents;
   } else if (parts.opponent_types) {
     for (PlayerState& o : state.opponents) {
-      const PlayerState* match = nullptr;
-      double best = 3.0;
-      for (const PlayerState& t : truth.opponents) {
-        if (o.unum > 0 ? t.unum == o.unum : t.pos.Dist(o.pos) < best) {
-          match = &t;
-          if (o.unum > 0) break;
-          best = t.pos.Dist(o.pos);
-        }
-      }
-      if (match != nullptr) {
-        o.type_id = match->type_id;
-        o.goalie = match->goalie;
+      if (const PlayerState* t = TrueOpponentOf(o, truth.opponents)) {
+        o.type_id = t->type_id;
+        o.goalie = t->goalie;
       }
     }
   }
