@@ -4,9 +4,11 @@
 #
 #   start.sh -h HOST -p PORT -t TEAM [--brain HOST:PORT] [-n N] [--match-id ID]
 #            [--fullstate] [--stats-dir DIR] [--world-trace DIR] [--no-replay]
-#            [-- extra ss2d-agent flags]
+#            [--coach-port PORT] [--no-coach] [-- extra ss2d-agent flags]
 #
-# - Starts the goalie first, then players 2..N (small sleeps between).
+# - Starts the goalie first, then our online coach (ss2d-coach, on the
+#   olcoach port: it gives the players their heterogeneous types before the
+#   kick-off), then players 2..N (small sleeps between).
 # - The goalie doubles as the probe: when no rcssserver answers it, the one
 #   line it prints says so and this script exits non-zero. Before it exits
 #   (unless --no-replay), it shows the brain at work anyway: one line says
@@ -35,6 +37,9 @@ usage: $(basename "$0") [options] [-- extra ss2d-agent flags]
                         own --world_trace flag instead)
       --no-replay       when no server answers, do not replay the shipped
                         recording (data/recordings) through ss2d-replay
+      --coach-port PORT the server's online-coach port (default: PORT + 2)
+      --no-coach        do not start ss2d-coach (the server then gives player n
+                        type n-1 at the kick-off)
       --help            this text
 EOF
 }
@@ -49,6 +54,8 @@ FULLSTATE=0
 STATS_DIR=""
 WORLD_TRACE=""
 REPLAY=1
+COACH=1
+COACH_PORT=""
 EXTRA=()
 
 while [ $# -gt 0 ]; do
@@ -63,6 +70,8 @@ while [ $# -gt 0 ]; do
     --stats-dir) STATS_DIR="${2:?--stats-dir needs a directory}"; shift 2 ;;
     --world-trace) WORLD_TRACE="${2:?--world-trace needs a directory}"; shift 2 ;;
     --no-replay) REPLAY=0; shift ;;
+    --coach-port) COACH_PORT="${2:?--coach-port needs a port}"; shift 2 ;;
+    --no-coach) COACH=0; shift ;;
     --help) usage; exit 0 ;;
     --) shift; EXTRA=("$@"); break ;;
     *) echo "start.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
@@ -81,6 +90,8 @@ SCRIPT_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 BIN_DIR="${SS2D_BIN_DIR:-$SCRIPT_DIR/../build/bin}"
 AGENT="$BIN_DIR/ss2d-agent"
 BRAIN_BIN="$BIN_DIR/ss2d-brain"
+COACH_BIN="$BIN_DIR/ss2d-coach"
+[ -n "$COACH_PORT" ] || COACH_PORT=$((PORT + 2))
 if [ ! -x "$AGENT" ]; then
   echo "start.sh: no ss2d-agent at $AGENT (build it, or set SS2D_BIN_DIR)" >&2
   exit 2
@@ -97,6 +108,7 @@ fi
 WORK_DIR="$(mktemp -d "${TMPDIR:-/tmp}/ss2d-start.XXXXXX")" || exit 2
 PLAYER_PIDS=()
 BRAIN_PID=""
+COACH_PID=""
 REPLAY_PID=""
 
 stop_children() {
@@ -108,6 +120,11 @@ stop_children() {
     wait "$pid" 2>/dev/null
   done
   PLAYER_PIDS=()
+  if [ -n "$COACH_PID" ]; then
+    kill -TERM "$COACH_PID" 2>/dev/null
+    wait "$COACH_PID" 2>/dev/null
+    COACH_PID=""
+  fi
   if [ -n "$REPLAY_PID" ]; then
     kill -TERM "$REPLAY_PID" 2>/dev/null
     wait "$REPLAY_PID" 2>/dev/null
@@ -201,6 +218,15 @@ while [ ! -e "$WORK_DIR/ready.1" ]; do
   fi
   sleep 0.05
 done
+
+if [ "$COACH" = 1 ]; then
+  if [ -x "$COACH_BIN" ]; then
+    "$COACH_BIN" --host "$HOST" --port "$COACH_PORT" --team "$TEAM" --log_level info &
+    COACH_PID=$!
+  else
+    echo "start.sh: no ss2d-coach at $COACH_BIN; playing without a coach" >&2
+  fi
+fi
 
 for i in $(seq 2 "$NUMBER"); do
   sleep 0.1

@@ -13,6 +13,7 @@
 #   PORT=6000                               server::port (coach ports PORT+1, PORT+2)
 #   OUT=logs/match-<time>                   where logs go
 #   FULLSTATE=1                             send our side fullstate (ground truth)
+#   COACH=0                                 play without our online coach (ss2d-coach)
 #   AGENT_ARGS="..."                        extra ss2d-agent flags (after --)
 #   BRAIN_ARGS="..."                        extra ss2d-brain flags
 #   WORLD_TRACE=1                           the brain writes its world-model and decision
@@ -82,6 +83,7 @@ if [[ -z "${OURS:-}" ]]; then start_brain; sleep 0.5; fi
 our_flags=(-h 127.0.0.1 -p "$PORT" -t "$OUR_NAME" --brain "127.0.0.1:$BRAIN_PORT"
            --match-id "m$PORT" --stats-dir "$OUT/agent-stats")
 [[ "${FULLSTATE:-0}" == 1 ]] && our_flags+=(--fullstate)
+[[ "${COACH:-1}" == 0 ]] && our_flags+=(--no-coach)
 start_ours() {
   if [[ -n "${OURS:-}" ]]; then
     (cd "$OUT" && exec setsid "$OURS" -h 127.0.0.1 -p "$PORT" -t "$OUR_NAME" \

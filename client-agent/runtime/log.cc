@@ -11,7 +11,8 @@ namespace {
 
 std::atomic<int> g_level{static_cast<int>(LogLevel::kWarning)};
 std::mutex g_tag_mu;
-std::string g_tag;  // guarded by g_tag_mu
+std::string g_tag;                     // guarded by g_tag_mu
+std::string g_program = "ss2d-agent";  // guarded by g_tag_mu
 
 }  // namespace
 
@@ -33,12 +34,17 @@ void SetLogTag(std::string tag) {
   g_tag = std::move(tag);
 }
 
+void SetLogProgram(std::string program) {
+  std::lock_guard<std::mutex> lock(g_tag_mu);
+  g_program = std::move(program);
+}
+
 void Log(LogLevel level, const std::string& message) {
   if (!LogEnabled(level)) return;
   std::string line;
   {
     std::lock_guard<std::mutex> lock(g_tag_mu);
-    line = absl::StrCat("ss2d-agent", g_tag, ": ", message, "\n");
+    line = absl::StrCat(g_program, g_tag, ": ", message, "\n");
   }
   std::fputs(line.c_str(), stderr);
 }

@@ -26,6 +26,7 @@ set(SS2D_BEHAVIOR_SRCS
   team/set_play.cc
   team/goalie.cc
   team/press_policy.cc
+  team/player_type_assigner.cc
   team/team_decisions.cc
   chain_strategy.cc
   strategy_factory.cc)

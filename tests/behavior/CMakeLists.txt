@@ -6,5 +6,6 @@ ss2d_test(behavior_test
     skills_test.cc
     team_test.cc
     strategy_test.cc
+    player_type_assigner_test.cc
   DEPS ss2d_behavior
   LABELS behavior)

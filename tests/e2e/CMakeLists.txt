@@ -44,3 +44,12 @@ ss2d_test(brain_client_test
     fake_brain.cc
   DEPS ss2d_agent_runtime absl::strings Threads::Threads
   LABELS agent)
+
+# The ss2d-coach binary against a scripted server socket (127.0.0.1).
+ss2d_test(coach_process_test
+  SRCS
+    coach_process_test.cc
+    child_process.cc
+  DEPS absl::status absl::statusor Threads::Threads
+  LABELS e2e)
+add_dependencies(coach_process_test ss2d-coach)

@@ -485,11 +485,12 @@ bool ProcessGone(pid_t pid) {
 std::unique_ptr<ChildProcess> StartScript(const std::string& dir, int port,
                                           std::vector<std::string> extra) {
   setenv("SS2D_BIN_DIR", kBin.c_str(), 1);  // the binaries of this build
-  std::vector<std::string> argv = {
-      "/bin/bash", std::string(SS2D_SOURCE_DIR) + "/client-agent/start.sh",
-      "-h",        "127.0.0.1",
-      "-p",        std::to_string(port),
-      "-t",        "E2E"};
+  std::vector<std::string> argv = {"/bin/bash",
+                                   std::string(SS2D_SOURCE_DIR) + "/client-agent/start.sh", "-h",
+                                   "127.0.0.1", "-p", std::to_string(port), "-t", "E2E",
+                                   // The fake server has no online-coach port; PORT + 2 may be
+                                   // another test's.
+                                   "--no-coach"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   auto start = ChildProcess::Spawn(argv, dir + "/start.out", dir + "/start.err");
   EXPECT_TRUE(start.ok()) << start.status();

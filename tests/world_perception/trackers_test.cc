@@ -398,6 +398,29 @@ TEST(PerceptionWorldModelTest, HearsTeammateBall) {
   EXPECT_EQ(wm.state().ball.pos_count, 2);
 }
 
+// Our coach's substitutions before the kick-off reach the player as
+// (change_player_type UNUM TYPE); its own type is then the new one.
+TEST(PerceptionWorldModelTest, SubstitutionChangesOwnType) {
+  PerceptionWorldModel wm;
+  ASSERT_TRUE(wm.Init(MakeHello(brain::v1::SIDE_LEFT, 2)).ok());
+  EXPECT_EQ(wm.state().self.type_id, 0);
+  brain::v1::DecisionRequest req;
+  *req.add_messages() = SenseBody(0, 0.0);
+  brain::v1::ServerMessage other;
+  other.mutable_change_player_type()->set_unum(5);
+  other.mutable_change_player_type()->set_type(3);
+  *req.add_messages() = other;
+  brain::v1::ServerMessage mine;
+  mine.mutable_change_player_type()->set_unum(2);
+  mine.mutable_change_player_type()->set_type(7);
+  *req.add_messages() = mine;
+  brain::v1::ServerMessage theirs;  // an opponent's: no type
+  theirs.mutable_change_player_type()->set_unum(2);
+  *req.add_messages() = theirs;
+  wm.Update(req);
+  EXPECT_EQ(wm.state().self.type_id, 7);
+}
+
 TEST(WorldTraceTest, WritesOneLinePerDecision) {
   WorldState est;
   est.cycle = 12;

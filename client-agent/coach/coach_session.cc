@@ -1,0 +1,160 @@
+#include "client-agent/coach/coach_session.h"
+
+#include "absl/strings/str_cat.h"
+#include "client-agent/protocol/server_message_parser.h"
+#include "client-agent/protocol/sexp.h"
+#include "client-agent/runtime/log.h"
+#include "service/world/param_convert.h"
+
+namespace ss2d::agent {
+namespace {
+
+// The atom or string at `i` of a list, or empty.
+std::string_view TextAt(SexpNode list, size_t i) {
+  if (!list.is_list() || i >= list.size()) return {};
+  return list[i].text();
+}
+
+}  // namespace
+
+std::string CoachSession::InitCommand(std::string_view team) {
+  return absl::StrCat("(init ", std::string(team), " (version 18))");
+}
+
+int CoachSession::confirmed() const {
+  int n = 0;
+  for (bool c : confirmed_) n += c ? 1 : 0;
+  return n;
+}
+
+std::vector<std::string> CoachSession::OnMessage(std::string_view datagram) {
+  std::vector<std::string> out;
+  absl::StatusOr<SexpTree> tree = SexpTree::Parse(datagram);
+  if (!tree.ok() || tree->root().size() != 1 || !tree->root()[0].is_list() ||
+      tree->root()[0].size() == 0) {
+    ++parse_errors_;
+    Log(LogLevel::kWarning,
+        absl::StrCat("skipped a malformed message: ",
+                     tree.ok() ? "not one list" : std::string(tree.status().message())));
+    return out;
+  }
+  const SexpNode message = tree->root()[0];
+  const std::string_view head = message[0].text();
+
+  if (head == "init") {
+    // (init SIDE ok)
+    const std::string_view side = TextAt(message, 1);
+    if (side == "l" || side == "r") {
+      side_ = side[0];
+      out.push_back("(eye on)");
+    } else {
+      ++parse_errors_;
+      Log(LogLevel::kWarning,
+          absl::StrCat("unexpected init reply: ", std::string(message.source())));
+    }
+    return out;
+  }
+  if (head == "see_global") {
+    int t = 0;
+    if (ParseInt(TextAt(message, 1), &t)) time_ = t;
+    return out;
+  }
+  if (head == "hear") {
+    // (hear TIME referee PLAYMODE) or a message from a coach.
+    int t = 0;
+    if (ParseInt(TextAt(message, 1), &t)) time_ = t;
+    if (TextAt(message, 2) == "referee") {
+      const std::string_view mode = TextAt(message, 3);
+      if (mode == "time_over") finished_ = true;
+      // Play modes, not events (goal_l_1, yellow_card_r_5, ...).
+      if (!mode.empty() && mode.find("goal_") != 0 && mode.find("card_") == std::string::npos &&
+          mode.find("foul_") != 0)
+        play_mode_ = std::string(mode);
+    }
+    return out;
+  }
+  if (head == "think") {
+    if (planned_ready_) {
+      ++thinks_since_send_;
+      SendPending(&out);
+    }
+    out.push_back("(done)");
+    return out;
+  }
+  if (head == "ok" && TextAt(message, 1) == "change_player_type") {
+    int unum = 0;
+    if (ParseInt(TextAt(message, 2), &unum) && unum >= 1 && unum <= 11)
+      confirmed_[static_cast<size_t>(unum)] = true;
+    return out;
+  }
+  if (head == "warning" || head == "error") {
+    // no_such_player: that player has not connected yet; it is asked again.
+    const bool expected = TextAt(message, 1) == "no_such_player";
+    Log(expected ? LogLevel::kDebug : LogLevel::kWarning,
+        absl::StrCat("server: ", std::string(message.source())));
+    return out;
+  }
+  if (head == "server_param" || head == "player_param" || head == "player_type") {
+    absl::StatusOr<brain::v1::ServerMessage> m = ParseServerMessage(datagram);
+    if (!m.ok()) {
+      ++parse_errors_;
+      Log(LogLevel::kWarning,
+          absl::StrCat("skipped ", std::string(head), ": ", m.status().message()));
+      return out;
+    }
+    OnParams(*m);
+    return out;
+  }
+  // change_player_type, ok look, clang, ...: nothing to do.
+  return out;
+}
+
+void CoachSession::OnParams(const brain::v1::ServerMessage& m) {
+  if (m.has_server_param()) {
+    *params_.mutable_server_param() = m.server_param();
+    have_server_param_ = true;
+  } else if (m.has_player_param()) {
+    *params_.mutable_player_param() = m.player_param();
+    have_player_param_ = true;
+  } else if (m.has_player_type()) {
+    *params_.add_player_types() = m.player_type();
+  }
+  PlanIfReady();
+}
+
+void CoachSession::PlanIfReady() {
+  if (planned_ready_ || !options_.substitute || !have_server_param_ || !have_player_param_) return;
+  const brain::v1::PlayerParam& pp = params_.player_param();
+  const int n = pp.has_player_types() ? static_cast<int>(pp.player_types()) : 0;
+  if (n <= 0 || params_.player_types_size() < n) return;
+  absl::StatusOr<MatchParams> match = MatchParamsFromProto(params_);
+  if (!match.ok()) {
+    Log(LogLevel::kWarning,
+        absl::StrCat("no substitutions: bad parameters: ", match.status().message()));
+    planned_ready_ = true;
+    planned_.fill(-1);
+    return;
+  }
+  PlayerTypeAssignerOptions assigner = options_.assigner;
+  if (pp.has_pt_max()) assigner.pt_max = static_cast<int>(pp.pt_max());
+  planned_ = AssignPlayerTypes(match->types, assigner);
+  planned_ready_ = true;
+  std::string plan;
+  for (int unum = 1; unum <= 11; ++unum) absl::StrAppend(&plan, " ", unum, ":", planned_[unum]);
+  Log(LogLevel::kInfo, absl::StrCat("player types planned:", plan));
+}
+
+void CoachSession::SendPending(std::vector<std::string>* out) {
+  // Substitutions are free before the first kick-off only (after it they
+  // count against subs_max and are refused in play_on).
+  if (time_ > 0 || play_mode_ != "before_kick_off") return;
+  if (thinks_since_send_ < options_.retry_cycles) return;
+  thinks_since_send_ = 0;
+  for (int unum = 1; unum <= 11; ++unum) {
+    const int type = planned_[static_cast<size_t>(unum)];
+    if (type < 0 || confirmed_[static_cast<size_t>(unum)]) continue;
+    out->push_back(absl::StrCat("(change_player_type ", unum, " ", type, ")"));
+  }
+}
+
+}  // namespace ss2d::agent

@@ -1,0 +1,84 @@
+// CoachSession: the online coach's side of rcssserver's coach protocol
+// (v18), without the socket: it takes each datagram the server sends and
+// returns the commands to answer with.
+//
+// What it does:
+//  - after "(init SIDE ok)" it turns the eye on, so the server sends
+//    see_global and (think) every cycle, and answers every (think) with
+//    (done) (in synch mode the server waits for an eye-on coach's done);
+//  - once server_param, player_param and every player_type have arrived,
+//    it computes our types with AssignPlayerTypes and, while the match is
+//    before its first kick-off (time 0, not play_on), sends a
+//    (change_player_type UNUM TYPE) for each player the server has not yet
+//    confirmed ("(ok change_player_type UNUM TYPE)"), again every
+//    `retry_cycles` thinks (a player not yet connected gets
+//    "(warning no_such_player)");
+//  - it is finished at the referee's time_over.
+// A message it cannot parse is counted and logged, never fatal.
+// Not thread-safe: one per coach process.
+#ifndef SS2D_CLIENT_AGENT_COACH_COACH_SESSION_H_
+#define SS2D_CLIENT_AGENT_COACH_COACH_SESSION_H_
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "service/behavior/team/player_type_assigner.h"
+#include "ss2d/brain/v1/sensors.pb.h"
+
+namespace ss2d::agent {
+
+struct CoachOptions {
+  // Substitute our players before the kick-off.
+  bool substitute = true;
+  PlayerTypeAssignerOptions assigner;
+  // Thinks between two rounds of pending substitutions.
+  int retry_cycles = 5;
+};
+
+class CoachSession {
+ public:
+  explicit CoachSession(const CoachOptions& options = {}) : options_(options) {}
+
+  // The init command to send first.
+  static std::string InitCommand(std::string_view team);
+
+  // One datagram from the server -> the commands to send, in order.
+  std::vector<std::string> OnMessage(std::string_view datagram);
+
+  bool initialized() const { return side_ != 0; }
+  char side() const { return side_; }  // 'l', 'r' or 0 before the init reply
+  bool finished() const { return finished_; }
+  int time() const { return time_; }
+  const std::string& play_mode() const { return play_mode_; }
+  // The types it asked for (index unum; -1 = none), once computed.
+  const std::array<int, 12>& planned_types() const { return planned_; }
+  bool planned() const { return planned_ready_; }
+  // Substitutions the server confirmed.
+  int confirmed() const;
+  int parse_errors() const { return parse_errors_; }
+
+ private:
+  void OnParams(const brain::v1::ServerMessage& m);
+  void PlanIfReady();
+  void SendPending(std::vector<std::string>* out);
+
+  CoachOptions options_;
+  char side_ = 0;
+  bool finished_ = false;
+  int time_ = 0;
+  std::string play_mode_ = "before_kick_off";
+  brain::v1::InitParams params_;
+  bool have_server_param_ = false;
+  bool have_player_param_ = false;
+  std::array<int, 12> planned_{};
+  bool planned_ready_ = false;
+  std::array<bool, 12> confirmed_{};
+  int thinks_since_send_ = 1 << 20;
+  int parse_errors_ = 0;
+};
+
+}  // namespace ss2d::agent
+
+#endif  // SS2D_CLIENT_AGENT_COACH_COACH_SESSION_H_

@@ -1,0 +1,150 @@
+// CoachSession against the coach's side of a real rcssserver 19 transcript
+// (tests/data/coach_run_player_v18.annotated.txt) and constructed messages.
+#include "client-agent/coach/coach_session.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tests/protocol/transcript.h"
+
+namespace ss2d::agent {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+
+// The server -> coach lines of the recorded run.
+std::vector<std::string> CoachInbound() {
+  std::vector<std::string> out;
+  for (const testing::TranscriptLine& line :
+       testing::ReadAnnotatedTranscript("coach_run_player_v18.annotated.txt")) {
+    if (line.socket == "coach" && !line.client_to_server) out.push_back(line.message);
+  }
+  return out;
+}
+
+// Feeds the recorded lines up to (not including) the first one starting
+// with `stop` (all when empty); returns every command sent.
+std::vector<std::string> Feed(CoachSession* session, const std::vector<std::string>& lines,
+                              const std::string& stop = "") {
+  std::vector<std::string> sent;
+  for (const std::string& m : lines) {
+    if (!stop.empty() && m.rfind(stop, 0) == 0) break;
+    for (std::string& c : session->OnMessage(m)) sent.push_back(std::move(c));
+  }
+  return sent;
+}
+
+TEST(CoachSessionTest, TranscriptHasTheCoachSide) {
+  const std::vector<std::string> lines = CoachInbound();
+  ASSERT_GT(lines.size(), 100u);
+  EXPECT_EQ(lines.front(), "(init l ok)");
+}
+
+TEST(CoachSessionTest, EyeOnAfterInitAndDoneForEveryThink) {
+  CoachOptions options;
+  options.substitute = false;
+  CoachSession session(options);
+  const std::vector<std::string> lines = CoachInbound();
+  const std::vector<std::string> sent = Feed(&session, lines);
+  ASSERT_FALSE(sent.empty());
+  EXPECT_EQ(sent.front(), "(eye on)");
+  EXPECT_EQ(session.side(), 'l');
+  int thinks = 0;
+  for (const std::string& m : lines) thinks += m == "(think)" ? 1 : 0;
+  int dones = 0;
+  for (const std::string& c : sent) dones += c == "(done)" ? 1 : 0;
+  EXPECT_EQ(dones, thinks);
+  EXPECT_EQ(sent.size(), 1u + static_cast<size_t>(thinks));  // no substitutions
+  EXPECT_EQ(session.time(), 42);
+  EXPECT_EQ(session.play_mode(), "free_kick_fault_l");
+}
+
+TEST(CoachSessionTest, SubstitutesEveryPlayerBeforeTheKickOffOnly) {
+  CoachSession session;
+  const std::vector<std::string> lines = CoachInbound();
+  // Up to the kick-off: params arrive, then thinks at time 0.
+  const std::vector<std::string> sent = Feed(&session, lines, "(hear 0 referee kick_off_l)");
+  ASSERT_TRUE(session.planned());
+  std::vector<std::string> subs;
+  for (const std::string& c : sent)
+    if (c.rfind("(change_player_type ", 0) == 0) subs.push_back(c);
+  ASSERT_FALSE(subs.empty());
+  // The first round asks for all 11, each type once, by the plan.
+  std::set<int> types;
+  for (int unum = 1; unum <= 11; ++unum) {
+    const int type = session.planned_types()[static_cast<size_t>(unum)];
+    ASSERT_GE(type, 0) << unum;
+    ASSERT_LT(type, 18) << unum;
+    types.insert(type);
+    EXPECT_EQ(subs[static_cast<size_t>(unum - 1)],
+              "(change_player_type " + std::to_string(unum) + " " + std::to_string(type) + ")");
+  }
+  EXPECT_EQ(types.size(), 11u);
+  // A round of substitutions goes out before the (done) of its think.
+  const auto first = std::find(sent.begin(), sent.end(), subs.front());
+  ASSERT_LE(first + 11, sent.end() - 1);
+  EXPECT_EQ(*(first + 11), "(done)");
+  // After the kick-off, nothing but (done).
+  std::vector<std::string> after;
+  bool past = false;
+  for (const std::string& m : lines) {
+    if (m.rfind("(hear 0 referee kick_off_l)", 0) == 0) past = true;
+    if (!past) continue;
+    for (std::string& c : session.OnMessage(m)) after.push_back(std::move(c));
+  }
+  for (const std::string& c : after) EXPECT_EQ(c, "(done)");
+}
+
+TEST(CoachSessionTest, ConfirmedPlayersAreNotAskedAgain) {
+  CoachOptions options;
+  options.retry_cycles = 1;
+  CoachSession session(options);
+  const std::vector<std::string> lines = CoachInbound();
+  // Everything before the first think after the params.
+  std::vector<std::string> head;
+  bool have_types = false;
+  for (const std::string& m : lines) {
+    if (m.rfind("(hear 0 referee kick_off_l)", 0) == 0) break;
+    head.push_back(m);
+    if (m.rfind("(player_type (id 17)", 0) == 0) have_types = true;
+    if (have_types && m == "(think)") break;
+  }
+  Feed(&session, head);
+  ASSERT_TRUE(session.planned());
+  const int type5 = session.planned_types()[5];
+  session.OnMessage("(ok change_player_type 5 " + std::to_string(type5) + ")");
+  session.OnMessage("(warning no_such_player)");
+  EXPECT_EQ(session.confirmed(), 1);
+  const std::vector<std::string> next = session.OnMessage("(think)");
+  EXPECT_EQ(next.size(), 11u);  // 10 substitutions and (done)
+  for (const std::string& c : next) EXPECT_THAT(c, ::testing::Not(HasSubstr("type 5 ")));
+  EXPECT_EQ(next.back(), "(done)");
+}
+
+TEST(CoachSessionTest, MalformedMessagesAreSkippedAndTimeOverFinishes) {
+  CoachSession session;
+  EXPECT_TRUE(session.OnMessage("(init l").empty());
+  EXPECT_TRUE(session.OnMessage(")(").empty());
+  EXPECT_TRUE(session.OnMessage("()").empty());
+  EXPECT_TRUE(session.OnMessage("(init q ok)").empty());
+  EXPECT_EQ(session.parse_errors(), 4);
+  EXPECT_FALSE(session.initialized());
+  EXPECT_THAT(session.OnMessage("(init r ok)"), ElementsAre("(eye on)"));
+  EXPECT_THAT(session.OnMessage("(think)"), ElementsAre("(done)"));
+  EXPECT_FALSE(session.finished());
+  session.OnMessage("(hear 6000 referee time_over)");
+  EXPECT_TRUE(session.finished());
+}
+
+TEST(CoachSessionTest, InitCommandNamesTheTeamAndVersion) {
+  EXPECT_EQ(CoachSession::InitCommand("SS2D"), "(init SS2D (version 18))");
+}
+
+}  // namespace
+}  // namespace ss2d::agent
