@@ -65,7 +65,8 @@ std::vector<std::string> CoachSession::OnMessage(std::string_view datagram) {
     if (ParseInt(TextAt(message, 1), &t)) time_ = t;
     if (TextAt(message, 2) == "referee") {
       const std::string_view mode = TextAt(message, 3);
-      if (mode == "time_over") finished_ = true;
+      // The server still waits for the (done) of the last cycle's think.
+      if (mode == "time_over") time_over_ = true;
       // Play modes, not events (goal_l_1, yellow_card_r_5, ...).
       if (!mode.empty() && mode.find("goal_") != 0 && mode.find("card_") == std::string::npos &&
           mode.find("foul_") != 0)
@@ -79,6 +80,7 @@ std::vector<std::string> CoachSession::OnMessage(std::string_view datagram) {
       SendPending(&out);
     }
     out.push_back("(done)");
+    if (time_over_) finished_ = true;
     return out;
   }
   if (head == "ok" && TextAt(message, 1) == "change_player_type") {

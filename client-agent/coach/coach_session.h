@@ -13,7 +13,8 @@
 //    confirmed ("(ok change_player_type UNUM TYPE)"), again every
 //    `retry_cycles` thinks (a player not yet connected gets
 //    "(warning no_such_player)");
-//  - it is finished at the referee's time_over.
+//  - it is finished at the first (think) after the referee's time_over
+//    (answered: the server waits for that (done) too).
 // A message it cannot parse is counted and logged, never fatal.
 // Not thread-safe: one per coach process.
 #ifndef SS2D_CLIENT_AGENT_COACH_COACH_SESSION_H_
@@ -67,6 +68,7 @@ class CoachSession {
   CoachOptions options_;
   char side_ = 0;
   bool finished_ = false;
+  bool time_over_ = false;
   int time_ = 0;
   std::string play_mode_ = "before_kick_off";
   brain::v1::InitParams params_;

@@ -5,7 +5,7 @@
 // The server accepts a coach only for a team with a player on the field;
 // until then it answers "(error no_such_team)" and the coach asks again.
 //
-// Exit codes: 0 at time_over, when the server went silent after the init,
+// Exit codes: 0 after the last think at time_over, when the server went silent after the init,
 // or on SIGINT/SIGTERM; 1 when no rcssserver answered the init; 2 on bad
 // flags or a refused init.
 #include <atomic>

@@ -1,7 +1,7 @@
 // The ss2d-coach binary against a scripted server on 127.0.0.1: the init
 // retried after "(error no_such_team)", the dedicated port the init reply
 // comes from, (eye on), (done) for every (think), the substitutions before
-// the kick-off, and the exit at time_over. The server side replays the
+// the kick-off, and the exit after the last think at time_over. The server side replays the
 // coach's lines of a real rcssserver 19 transcript.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
@@ -129,6 +129,8 @@ TEST(CoachProcessTest, SubstitutesAnswersThinksAndExitsAtTimeOver) {
   EXPECT_FALSE(init_port.Receive(100).has_value());
 
   coach_port.Send("(hear 6000 referee time_over)", client);
+  coach_port.Send("(think)", client);
+  EXPECT_EQ(coach_port.Receive(5000).value_or("nothing"), "(done)");
   const std::optional<int> code = (*coach)->WaitFor(5000);
   ASSERT_TRUE(code.has_value());
   EXPECT_EQ(*code, 0);

@@ -139,6 +139,8 @@ TEST(CoachSessionTest, MalformedMessagesAreSkippedAndTimeOverFinishes) {
   EXPECT_THAT(session.OnMessage("(think)"), ElementsAre("(done)"));
   EXPECT_FALSE(session.finished());
   session.OnMessage("(hear 6000 referee time_over)");
+  EXPECT_FALSE(session.finished());
+  EXPECT_THAT(session.OnMessage("(think)"), ElementsAre("(done)"));
   EXPECT_TRUE(session.finished());
 }
 
