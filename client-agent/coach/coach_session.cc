@@ -4,6 +4,7 @@
 #include "client-agent/protocol/server_message_parser.h"
 #include "client-agent/protocol/sexp.h"
 #include "client-agent/runtime/log.h"
+#include "service/world/opponent_types_message.h"
 #include "service/world/param_convert.h"
 
 namespace ss2d::agent {
@@ -57,6 +58,7 @@ std::vector<std::string> CoachSession::OnMessage(std::string_view datagram) {
   if (head == "see_global") {
     int t = 0;
     if (ParseInt(TextAt(message, 1), &t)) time_ = t;
+    OnSeeGlobal(message);
     return out;
   }
   if (head == "hear") {
@@ -69,8 +71,10 @@ std::vector<std::string> CoachSession::OnMessage(std::string_view datagram) {
       if (mode == "time_over") time_over_ = true;
       // Play modes, not events (goal_l_1, yellow_card_r_5, ...).
       if (!mode.empty() && mode.find("goal_") != 0 && mode.find("card_") == std::string::npos &&
-          mode.find("foul_") != 0)
+          mode.find("foul_") != 0) {
+        if (mode == "play_on" && play_mode_ != "play_on") play_on_start_ = time_;
         play_mode_ = std::string(mode);
+      }
     }
     return out;
   }
@@ -79,6 +83,7 @@ std::vector<std::string> CoachSession::OnMessage(std::string_view datagram) {
       ++thinks_since_send_;
       SendPending(&out);
     }
+    SayOpponentTypes(&out);
     out.push_back("(done)");
     if (time_over_) finished_ = true;
     return out;
@@ -107,8 +112,65 @@ std::vector<std::string> CoachSession::OnMessage(std::string_view datagram) {
     OnParams(*m);
     return out;
   }
-  // change_player_type, ok look, clang, ...: nothing to do.
+  if (head == "change_player_type") {
+    // (change_player_type UNUM): an opponent was substituted (ours carry
+    // their type).
+    int unum = 0;
+    if (message.size() == 2 && ParseInt(TextAt(message, 1), &unum) && analyzer_)
+      analyzer_->Forget(unum);
+    return out;
+  }
+  // ok look, ok say, clang, ...: nothing to do.
   return out;
+}
+
+void CoachSession::OnSeeGlobal(const SexpNode& message) {
+  if (!analyzer_) return;
+  const bool moved_by_rules = play_mode_ != "play_on";
+  // ((p "TEAM" UNUM [goalie]) X Y VX VY BODY NECK [POINT] [t|k|f] [r|y])
+  for (size_t i = 2; i < message.size(); ++i) {
+    const SexpNode object = message[i];
+    if (!object.is_list() || object.size() < 5 || !object[0].is_list()) continue;
+    const SexpNode name = object[0];
+    if (name.size() < 3 || !name[0].IsAtom("p") || !name[1].is_string()) continue;
+    if (name[1].text() == options_.team) continue;
+    int unum = 0;
+    double v[4];
+    bool ok = ParseInt(name[2].text(), &unum);
+    for (size_t k = 0; k < 4 && ok; ++k) ok = ParseFiniteDouble(object[k + 1].text(), &v[k]);
+    if (!ok) continue;
+    analyzer_->Observe(time_, unum, Vector2D(v[0], v[1]), Vector2D(v[2], v[3]), moved_by_rules);
+  }
+}
+
+std::array<int, 12> CoachSession::opponent_types() const {
+  if (analyzer_) return analyzer_->Types();
+  std::array<int, 12> none;
+  none.fill(-1);
+  return none;
+}
+
+bool CoachSession::CanSayFreeform() const {
+  if (play_mode_ != "play_on") return true;
+  const int period = time_ - play_on_start_;
+  if (period <= options_.freeform_wait_period) return false;
+  return period % options_.freeform_wait_period < options_.freeform_send_period;
+}
+
+void CoachSession::SayOpponentTypes(std::vector<std::string>* out) {
+  if (!analyzer_ || !options_.tell_opponent_types || says_ >= options_.max_says) return;
+  if (time_ <= 0 || play_mode_ == "time_over" || !CanSayFreeform()) return;
+  const std::array<int, 12> types = analyzer_->Types();
+  bool any = false;
+  for (int unum = 1; unum <= 11; ++unum) any = any || types[static_cast<size_t>(unum)] >= 0;
+  if (!any) return;
+  const std::string text = EncodeOpponentTypes(types);
+  if (text == last_said_ && time_ - last_say_time_ < options_.say_refresh_cycles) return;
+  out->push_back(absl::StrCat("(say (freeform \"", text, "\"))"));
+  last_said_ = text;
+  last_say_time_ = time_;
+  ++says_;
+  Log(LogLevel::kInfo, absl::StrCat("said at ", time_, ": ", text));
 }
 
 void CoachSession::OnParams(const brain::v1::ServerMessage& m) {
@@ -125,18 +187,21 @@ void CoachSession::OnParams(const brain::v1::ServerMessage& m) {
 }
 
 void CoachSession::PlanIfReady() {
-  if (planned_ready_ || !options_.substitute || !have_server_param_ || !have_player_param_) return;
+  if (params_done_ || !have_server_param_ || !have_player_param_) return;
   const brain::v1::PlayerParam& pp = params_.player_param();
   const int n = pp.has_player_types() ? static_cast<int>(pp.player_types()) : 0;
   if (n <= 0 || params_.player_types_size() < n) return;
+  params_done_ = true;
+  planned_.fill(-1);
   absl::StatusOr<MatchParams> match = MatchParamsFromProto(params_);
   if (!match.ok()) {
-    Log(LogLevel::kWarning,
-        absl::StrCat("no substitutions: bad parameters: ", match.status().message()));
+    Log(LogLevel::kWarning, absl::StrCat("no substitutions and no opponent types: bad parameters: ",
+                                         match.status().message()));
     planned_ready_ = true;
-    planned_.fill(-1);
     return;
   }
+  analyzer_ = std::make_unique<OpponentTypeAnalyzer>(match->types, options_.analyzer);
+  if (!options_.substitute) return;
   PlayerTypeAssignerOptions assigner = options_.assigner;
   if (pp.has_pt_max()) assigner.pt_max = static_cast<int>(pp.pt_max());
   planned_ = AssignPlayerTypes(match->types, assigner);

@@ -13,6 +13,13 @@
 //    confirmed ("(ok change_player_type UNUM TYPE)"), again every
 //    `retry_cycles` thinks (a player not yet connected gets
 //    "(warning no_such_player)");
+//  - it tells our players the opponents' types: every see_global feeds an
+//    OpponentTypeAnalyzer (the exact positions and velocities give each
+//    player's decay), and after a (think) it says the estimate as
+//    (say (freeform "ot ...")) (opponent_types_message.h) when it changed
+//    or `say_refresh_cycles` passed, and the server takes freeform
+//    messages (outside play_on, or in play_on's 20-cycle window every
+//    600 cycles), at most `max_says` times;
 //  - it is finished at the first (think) after the referee's time_over
 //    (answered: the server waits for that (done) too).
 // A message it cannot parse is counted and logged, never fatal.
@@ -21,21 +28,37 @@
 #define SS2D_CLIENT_AGENT_COACH_COACH_SESSION_H_
 
 #include <array>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "service/behavior/team/player_type_assigner.h"
+#include "service/world/opponent_type_analyzer.h"
 #include "ss2d/brain/v1/sensors.pb.h"
 
 namespace ss2d::agent {
 
+class SexpNode;
+
 struct CoachOptions {
+  // Our team's name as the players use it (tells ours from theirs).
+  std::string team;
   // Substitute our players before the kick-off.
   bool substitute = true;
   PlayerTypeAssignerOptions assigner;
   // Thinks between two rounds of pending substitutions.
   int retry_cycles = 5;
+  // Tell our players the opponents' types.
+  bool tell_opponent_types = true;
+  OpponentTypeAnalyzerOptions analyzer;
+  int say_refresh_cycles = 300;
+  int max_says = 100;
+  // rcssserver's freeform windows in play_on (freeform_wait_period,
+  // freeform_send_period).
+  int freeform_wait_period = 600;
+  int freeform_send_period = 20;
 };
 
 class CoachSession {
@@ -59,11 +82,18 @@ class CoachSession {
   // Substitutions the server confirmed.
   int confirmed() const;
   int parse_errors() const { return parse_errors_; }
+  // The opponents' types as analysed so far (index unum; -1 = unknown);
+  // all -1 before the parameters arrived.
+  std::array<int, 12> opponent_types() const;
+  int says() const { return says_; }
 
  private:
   void OnParams(const brain::v1::ServerMessage& m);
   void PlanIfReady();
   void SendPending(std::vector<std::string>* out);
+  void OnSeeGlobal(const SexpNode& message);
+  void SayOpponentTypes(std::vector<std::string>* out);
+  bool CanSayFreeform() const;
 
   CoachOptions options_;
   char side_ = 0;
@@ -76,9 +106,15 @@ class CoachSession {
   bool have_player_param_ = false;
   std::array<int, 12> planned_{};
   bool planned_ready_ = false;
+  bool params_done_ = false;
   std::array<bool, 12> confirmed_{};
   int thinks_since_send_ = 1 << 20;
   int parse_errors_ = 0;
+  std::unique_ptr<OpponentTypeAnalyzer> analyzer_;
+  std::string last_said_;
+  int last_say_time_ = -1;
+  int says_ = 0;
+  int play_on_start_ = 0;
 };
 
 }  // namespace ss2d::agent

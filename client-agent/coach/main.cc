@@ -1,6 +1,8 @@
 // ss2d-coach: our team's online coach. Before the kick-off it gives each
 // player a heterogeneous type by its role (CoachSession,
-// AssignPlayerTypes); in synch mode it answers every (think) with (done).
+// AssignPlayerTypes); during the match it works out the opponents' types
+// (OpponentTypeAnalyzer) and tells our players (freeform say); in synch
+// mode it answers every (think) with (done).
 //
 // The server accepts a coach only for a team with a player on the field;
 // until then it answers "(error no_such_team)" and the coach asks again.
@@ -30,6 +32,8 @@ ABSL_FLAG(std::string, host, "127.0.0.1", "rcssserver host");
 ABSL_FLAG(int, port, 6002, "rcssserver online-coach port (server::olcoach_port)");
 ABSL_FLAG(std::string, team, "ss2d", "our team name (as the players use it)");
 ABSL_FLAG(bool, substitute, true, "give our players heterogeneous types before the kick-off");
+ABSL_FLAG(bool, tell_opponent_types, true,
+          "analyse the opponents' types from see_global and tell our players (freeform say)");
 ABSL_FLAG(std::string, type_priority, "2,3,10,9,11,6,4,5,7,8",
           "field players' unums in the order they pick the fastest type left");
 ABSL_FLAG(
@@ -62,7 +66,9 @@ int main(int argc, char** argv) {
   SetLogTag(absl::StrCat("[", team, "]"));
 
   CoachOptions options;
+  options.team = team;
   options.substitute = absl::GetFlag(FLAGS_substitute);
+  options.tell_opponent_types = absl::GetFlag(FLAGS_tell_opponent_types);
   options.assigner.priority.clear();
   for (absl::string_view part :
        absl::StrSplit(absl::GetFlag(FLAGS_type_priority), ',', absl::SkipEmpty())) {
@@ -135,7 +141,12 @@ int main(int argc, char** argv) {
         Log(LogLevel::kWarning, std::string(s.message()));
     }
   }
-  Log(LogLevel::kInfo, absl::StrCat("done: ", session.confirmed(), " substitutions confirmed, ",
-                                    session.parse_errors(), " messages skipped"));
+  std::string types;
+  for (int unum = 1; unum <= 11; ++unum)
+    absl::StrAppend(&types, " ", unum, ":", session.opponent_types()[static_cast<size_t>(unum)]);
+  Log(LogLevel::kInfo,
+      absl::StrCat("done: ", session.confirmed(), " substitutions confirmed, ", session.says(),
+                   " opponent-type messages said, ", session.parse_errors(),
+                   " messages skipped; opponent types:", types));
   return 0;
 }

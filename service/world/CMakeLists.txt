@@ -5,6 +5,8 @@ ss2d_library(ss2d_world
     play_mode.cc
     param_convert.cc
     fullstate_world_model.cc
+    opponent_type_analyzer.cc
+    opponent_types_message.cc
   DEPS ss2d_params ss2d_geom ss2d_proto absl::status absl::statusor)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/perception/CMakeLists.txt)

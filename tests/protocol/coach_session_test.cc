@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <string>
 #include <vector>
@@ -48,6 +50,7 @@ TEST(CoachSessionTest, TranscriptHasTheCoachSide) {
 
 TEST(CoachSessionTest, EyeOnAfterInitAndDoneForEveryThink) {
   CoachOptions options;
+  options.team = "TestTeam";
   options.substitute = false;
   CoachSession session(options);
   const std::vector<std::string> lines = CoachInbound();
@@ -66,7 +69,9 @@ TEST(CoachSessionTest, EyeOnAfterInitAndDoneForEveryThink) {
 }
 
 TEST(CoachSessionTest, SubstitutesEveryPlayerBeforeTheKickOffOnly) {
-  CoachSession session;
+  CoachOptions options;
+  options.team = "TestTeam";
+  CoachSession session(options);
   const std::vector<std::string> lines = CoachInbound();
   // Up to the kick-off: params arrive, then thinks at time 0.
   const std::vector<std::string> sent = Feed(&session, lines, "(hear 0 referee kick_off_l)");
@@ -142,6 +147,55 @@ TEST(CoachSessionTest, MalformedMessagesAreSkippedAndTimeOverFinishes) {
   EXPECT_FALSE(session.finished());
   EXPECT_THAT(session.OnMessage("(think)"), ElementsAre("(done)"));
   EXPECT_TRUE(session.finished());
+}
+
+// An opponent that moves with type 4's decay is told to our players once
+// known, in a freeform window only (not in play_on's first 600 cycles).
+TEST(CoachSessionTest, TellsTheOpponentsTypesWhenFreeformIsAllowed) {
+  CoachOptions options;
+  options.team = "TestTeam";
+  options.substitute = false;
+  CoachSession session(options);
+  double decay4 = 0.0;
+  for (const std::string& m : CoachInbound()) {
+    if (m.rfind("(see_global", 0) == 0) break;  // init and the parameters
+    session.OnMessage(m);
+    if (m.rfind("(player_type (id 4)", 0) == 0) {
+      const size_t at = m.find("(player_decay ");
+      ASSERT_NE(at, std::string::npos);
+      decay4 = std::strtod(m.c_str() + at + 14, nullptr);
+    }
+  }
+  ASSERT_GT(decay4, 0.2);
+  auto see = [&](int t) {
+    const double x = -10.0 + 0.5 * t;
+    char buf[256];
+    std::snprintf(buf, sizeof(buf),
+                  "(see_global %d ((g r) 52.5 0) ((b) 0 0 0 0) ((p \"TestTeam\" 2) 1 1 0 0 0 0) "
+                  "((p \"Them\" 3) %.4f 5 %.6f 0 0 0 k))",
+                  t, x, 0.5 * decay4);
+    return std::string(buf);
+  };
+  session.OnMessage("(hear 1 referee play_on)");
+  std::vector<std::string> said;
+  for (int t = 1; t <= 20; ++t) {
+    session.OnMessage(see(t));
+    for (const std::string& c : session.OnMessage("(think)"))
+      if (c.rfind("(say ", 0) == 0) said.push_back(c);
+  }
+  EXPECT_EQ(session.opponent_types()[3], 4);
+  EXPECT_EQ(session.opponent_types()[2], -1);  // ours are not analysed
+  EXPECT_TRUE(said.empty());                   // play_on, no window yet
+  session.OnMessage("(hear 21 referee kick_in_l)");
+  session.OnMessage(see(21));
+  const std::vector<std::string> now = session.OnMessage("(think)");
+  ASSERT_EQ(now.size(), 2u);
+  EXPECT_EQ(now[0], "(say (freeform \"ot --4--------\"))");
+  EXPECT_EQ(now[1], "(done)");
+  // Unchanged: not said again until say_refresh_cycles passed.
+  session.OnMessage(see(22));
+  EXPECT_EQ(session.OnMessage("(think)").size(), 1u);
+  EXPECT_EQ(session.says(), 1);
 }
 
 TEST(CoachSessionTest, InitCommandNamesTheTeamAndVersion) {

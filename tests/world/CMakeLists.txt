@@ -4,6 +4,7 @@ ss2d_test(world_test
     play_mode_test.cc
     param_convert_test.cc
     fullstate_world_model_test.cc
+    opponent_types_test.cc
   DEPS ss2d_world
   LABELS world)
 

@@ -421,6 +421,56 @@ TEST(PerceptionWorldModelTest, SubstitutionChangesOwnType) {
   EXPECT_EQ(wm.state().self.type_id, 7);
 }
 
+// Our online coach tells the opponents' types by unum; the other team's
+// coach is not listened to.
+TEST(PerceptionWorldModelTest, CoachToldOpponentTypesReachTheTrackedOpponents) {
+  PerceptionWorldModel wm;
+  brain::v1::Hello hello = MakeHello(brain::v1::SIDE_LEFT, 7);
+  for (int id = 0; id < 18; ++id) hello.mutable_init()->add_player_types()->set_id(id);
+  hello.mutable_init()->mutable_player_param()->set_player_types(18);
+  ASSERT_TRUE(wm.Init(hello).ok());
+  SeeSynth synth;
+  Pose p;
+  p.pos = {0.0, 0.0};
+  auto see_at = [&](int t) {
+    brain::v1::ServerMessage see;
+    *see.mutable_see() = synth.Make(p, t);
+    synth.AddPlayer(p, {{5, 2}, {}}, "\"Them\"", 9, true, 0, see.mutable_see());
+    return see;
+  };
+  auto coach = [](const std::string& who, const std::string& text) {
+    brain::v1::ServerMessage m;
+    m.mutable_hear()->set_time(10);
+    m.mutable_hear()->mutable_coach()->set_who(who);
+    m.mutable_hear()->mutable_coach()->set_message("(freeform \"" + text + "\")");
+    return m;
+  };
+  brain::v1::DecisionRequest r1;
+  *r1.add_messages() = SenseBody(10, 0.0);
+  *r1.add_messages() = see_at(10);
+  *r1.add_messages() = coach("online_coach_right", "ot --------c--");
+  wm.Update(r1);
+  ASSERT_EQ(wm.state().opponents.size(), 1u);
+  EXPECT_EQ(wm.state().opponents[0].unum, 9);
+  EXPECT_EQ(wm.state().opponents[0].type_id, 0);  // theirs: ignored
+
+  brain::v1::DecisionRequest r2;
+  *r2.add_messages() = SenseBody(11, 0.0);
+  *r2.add_messages() = see_at(11);
+  *r2.add_messages() = coach("online_coach_left", "ot --------c--");
+  wm.Update(r2);
+  ASSERT_EQ(wm.state().opponents.size(), 1u);
+  EXPECT_EQ(wm.state().opponents[0].type_id, 12);
+
+  // A later message without unum 9 (substituted, not yet known): default.
+  brain::v1::DecisionRequest r3;
+  *r3.add_messages() = SenseBody(12, 0.0);
+  *r3.add_messages() = coach("online_coach_left", "ot -----------");
+  wm.Update(r3);
+  ASSERT_EQ(wm.state().opponents.size(), 1u);
+  EXPECT_EQ(wm.state().opponents[0].type_id, 0);
+}
+
 TEST(WorldTraceTest, WritesOneLinePerDecision) {
   WorldState est;
   est.cycle = 12;

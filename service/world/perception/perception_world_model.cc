@@ -5,6 +5,7 @@
 #include <string_view>
 #include <variant>
 
+#include "service/world/opponent_types_message.h"
 #include "service/world/param_convert.h"
 #include "service/world/perception/say_codec.h"
 #include "service/world/play_mode.h"
@@ -64,6 +65,7 @@ PerceptionWorldModel::PerceptionWorldModel(const Options& options)
       ball_(options.ball),
       players_(options.players) {
   our_types_.fill(-1);
+  their_types_.fill(-1);
 }
 
 absl::Status PerceptionWorldModel::Init(const brain::v1::Hello& hello) {
@@ -88,6 +90,7 @@ absl::Status PerceptionWorldModel::Init(const brain::v1::Hello& hello) {
   if (same) return absl::OkStatus();
 
   team_name_ = hello.team_name();
+  their_types_.fill(-1);
   state_ = WorldState{};
   state_.our_side = side;
   state_.play_mode = ParsePlayMode(hello.init().init().play_mode(), side != Side::kRight);
@@ -199,6 +202,19 @@ void PerceptionWorldModel::OnHear(const brain::v1::Hear& hear) {
     }
     return;
   }
+  if (hear.has_coach()) {
+    // Our online coach only (the other team's coach speaks its own code).
+    const char* ours = state_.our_side == Side::kRight ? "online_coach_right" : "online_coach_left";
+    if (!options_.use_coach_opponent_types || hear.coach().who() != ours) return;
+    absl::StatusOr<std::array<int, 12>> types = DecodeOpponentTypes(hear.coach().message());
+    if (!types.ok()) return;
+    for (int unum = 1; unum <= 11; ++unum) {
+      const int t = (*types)[static_cast<size_t>(unum)];
+      their_types_[static_cast<size_t>(unum)] =
+          t >= 0 && static_cast<size_t>(t) < params_.types.size() ? t : -1;
+    }
+    return;
+  }
   if (hear.has_teammate()) {
     absl::StatusOr<SayMessage> m = DecodeSay(hear.teammate().message());
     // Said at the previous cycle's decision, heard now: one step old.
@@ -230,6 +246,11 @@ void PerceptionWorldModel::Finish() {
   for (PlayerState& p : state_.teammates) {
     if (p.unum >= 1 && p.unum <= 11 && our_types_[static_cast<size_t>(p.unum)] >= 0) {
       p.type_id = our_types_[static_cast<size_t>(p.unum)];
+    }
+  }
+  for (PlayerState& p : state_.opponents) {
+    if (p.unum >= 1 && p.unum <= 11 && their_types_[static_cast<size_t>(p.unum)] >= 0) {
+      p.type_id = their_types_[static_cast<size_t>(p.unum)];
     }
   }
   if (options_.decide_on_truth.any() && truth_.has_fullstate()) {

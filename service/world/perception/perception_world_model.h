@@ -56,6 +56,9 @@ class PerceptionWorldModel : public WorldModel {
     // Parts of state() taken from the fullstate ground truth instead of the
     // estimate (an ablation for research runs; none by default).
     TruthParts decide_on_truth;
+    // Take the opponents' types (by unum) from our online coach's
+    // messages (opponent_types_message.h); otherwise they play type 0.
+    bool use_coach_opponent_types = true;
   };
 
   PerceptionWorldModel() : PerceptionWorldModel(Options{}) {}
@@ -101,6 +104,8 @@ class PerceptionWorldModel : public WorldModel {
   std::optional<SelfPose> last_pose_;
   // Our players' types by unum (-1 = unknown).
   std::array<int, 12> our_types_{};
+  // The opponents' types by unum as our coach said them (-1 = unknown).
+  std::array<int, 12> their_types_{};
 };
 
 std::unique_ptr<WorldModel> MakePerceptionWorldModel();
