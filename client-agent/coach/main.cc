@@ -10,6 +10,7 @@
 // Exit codes: 0 after the last think at time_over, when the server went silent after the init,
 // or on SIGINT/SIGTERM; 1 when no rcssserver answered the init; 2 on bad
 // flags or a refused init.
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -141,9 +142,10 @@ int main(int argc, char** argv) {
         Log(LogLevel::kWarning, std::string(s.message()));
     }
   }
+  const std::array<int, 12> opponent_types = session.opponent_types();
   std::string types;
   for (int unum = 1; unum <= 11; ++unum)
-    absl::StrAppend(&types, " ", unum, ":", session.opponent_types()[static_cast<size_t>(unum)]);
+    absl::StrAppend(&types, " ", unum, ":", opponent_types[static_cast<size_t>(unum)]);
   Log(LogLevel::kInfo,
       absl::StrCat("done: ", session.confirmed(), " substitutions confirmed, ", session.says(),
                    " opponent-type messages said, ", session.parse_errors(),

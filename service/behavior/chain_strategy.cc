@@ -10,23 +10,6 @@
 namespace ss2d {
 namespace {
 
-// The decision trace's intent for an on-ball plan in play.
-const char* OnBallIntent(OnBallAction::Kind kind) {
-  switch (kind) {
-    case OnBallAction::Kind::kShoot:
-      return "on_ball_shoot";
-    case OnBallAction::Kind::kPass:
-      return "on_ball_pass";
-    case OnBallAction::Kind::kDribble:
-      return "on_ball_dribble";
-    case OnBallAction::Kind::kHold:
-      return "on_ball_hold";
-    case OnBallAction::Kind::kClear:
-      return "on_ball_clear";
-  }
-  return "on_ball";
-}
-
 // Scan moment when not localized (a turn of 60 deg shows new flags).
 constexpr double kScanMoment = 60.0;
 // Distance (metres) within which a player seen kicking is the one who
@@ -252,7 +235,7 @@ BodyCmd ChainStrategy::OnBall(const DecisionContext& ctx, const DecisionBudget& 
   search_stats_.search_us = std::chrono::duration_cast<std::chrono::microseconds>(
                                 std::chrono::steady_clock::now() - search_start)
                                 .count();
-  if (!set_play) search_stats_.intent = OnBallIntent(action.kind);
+  if (!set_play) search_stats_.intent = IntentName(action.kind);
   if (set_play &&
       (action.kind == OnBallAction::Kind::kDribble || action.kind == OnBallAction::Kind::kHold)) {
     // One kick only in set plays.

@@ -483,6 +483,14 @@ class PlannerTest : public ::testing::Test {
   RuleBasedOnBallPlanner planner_;
 };
 
+TEST(OnBallActionTest, KindNamesAndTraceIntents) {
+  EXPECT_STREQ(ToString(OnBallAction::Kind::kShoot), "shoot");
+  EXPECT_STREQ(ToString(OnBallAction::Kind::kClear), "clear");
+  EXPECT_STREQ(IntentName(OnBallAction::Kind::kPass), "on_ball_pass");
+  EXPECT_STREQ(IntentName(OnBallAction::Kind::kHold), "on_ball_hold");
+  EXPECT_STREQ(IntentName(OnBallAction::Kind::kDribble), "on_ball_dribble");
+}
+
 TEST_F(PlannerTest, ShootsAtAnOpenGoal) {
   WorldState w = PlayOn(10, {40.0, 0.0}, 0.0, {40.6, 0.0});
   w.opponents.push_back(Player(false, 1, {52.0, 6.5}));

@@ -38,6 +38,8 @@ struct OnBallAction {
 };
 
 const char* ToString(OnBallAction::Kind kind);
+// The decision trace's intent for a plan in play: "on_ball_" + ToString.
+const char* IntentName(OnBallAction::Kind kind);
 
 struct OnBallRequest {
   bool set_play = false;

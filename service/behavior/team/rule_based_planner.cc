@@ -1,6 +1,7 @@
 #include "service/behavior/team/rule_based_planner.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -16,22 +17,32 @@ constexpr std::array<double, 7> kDribbleOffsets = {0.0, -25.0, 25.0, -50.0, 50.0
 // A dribble needs no turn when its direction is this close to the body.
 constexpr double kDribbleNoTurnAngle = 12.0;
 
+// Name and trace intent of each OnBallAction::Kind, in enum order.
+struct KindNames {
+  const char* name;
+  const char* intent;
+};
+constexpr std::array<KindNames, 5> kKindNames = {{{"shoot", "on_ball_shoot"},
+                                                  {"pass", "on_ball_pass"},
+                                                  {"dribble", "on_ball_dribble"},
+                                                  {"hold", "on_ball_hold"},
+                                                  {"clear", "on_ball_clear"}}};
+
+const KindNames* NamesOf(OnBallAction::Kind kind) {
+  const size_t i = static_cast<size_t>(kind);
+  return i < kKindNames.size() ? &kKindNames[i] : nullptr;
+}
+
 }  // namespace
 
 const char* ToString(OnBallAction::Kind kind) {
-  switch (kind) {
-    case OnBallAction::Kind::kShoot:
-      return "shoot";
-    case OnBallAction::Kind::kPass:
-      return "pass";
-    case OnBallAction::Kind::kDribble:
-      return "dribble";
-    case OnBallAction::Kind::kHold:
-      return "hold";
-    case OnBallAction::Kind::kClear:
-      return "clear";
-  }
-  return "?";
+  const KindNames* n = NamesOf(kind);
+  return n != nullptr ? n->name : "?";
+}
+
+const char* IntentName(OnBallAction::Kind kind) {
+  const KindNames* n = NamesOf(kind);
+  return n != nullptr ? n->intent : "on_ball";
 }
 
 double RuleBasedOnBallPlanner::FieldValue(const Vector2D& p, const ServerParam& sp) {
