@@ -527,6 +527,82 @@ TEST_F(PlannerTest, PassesAroundABlockAndDribblesIntoSpace) {
   EXPECT_EQ(s.max_kicks, 1);
 }
 
+TEST_F(PlannerTest, KicksOnceWhenAnOpponentIsAtTheBall) {
+  // The same free teammate; an opponent one step from the ball, then far.
+  for (const bool pressed : {true, false}) {
+    WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+    w.teammates.push_back(Player(true, 9, {-1.0, -14.0}));
+    w.opponents.push_back(
+        Player(false, 6, pressed ? Vector2D(1.6, 0.9) : Vector2D(12.0, 8.0), 180.0));
+    DecisionContext ctx(w, models_);
+    const OnBallAction a = planner_.Plan(ctx, {});
+    ASSERT_TRUE(a.kind == OnBallAction::Kind::kPass || a.kind == OnBallAction::Kind::kClear ||
+                a.kind == OnBallAction::Kind::kDribble)
+        << ToString(a.kind);
+    if (pressed) {
+      EXPECT_EQ(a.max_kicks, 1) << ToString(a.kind);
+    } else if (a.kind != OnBallAction::Kind::kDribble) {
+      EXPECT_EQ(a.max_kicks, 3) << ToString(a.kind);
+    }
+  }
+  // Off: up to three kicks even when pressed.
+  RuleBasedPlannerOptions off;
+  off.one_kick_pressure_cycles = 0;
+  off.two_kick_pressure_cycles = 0;
+  RuleBasedOnBallPlanner planner(off);
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+  w.teammates.push_back(Player(true, 9, {-1.0, -14.0}));
+  w.opponents.push_back(Player(false, 6, {1.6, 0.9}, 180.0));
+  DecisionContext ctx(w, models_);
+  const OnBallAction a = planner.Plan(ctx, {});
+  if (a.kind != OnBallAction::Kind::kDribble) {
+    EXPECT_EQ(a.max_kicks, 3) << ToString(a.kind);
+  }
+}
+
+TEST_F(PlannerTest, ClearsTowardATeammateWhoGetsThereFirst) {
+  // Nothing to pass to within pass_max_dist; a teammate far up the left,
+  // an opponent far up the middle.
+  WorldState w = PlayOn(4, {-30.0, 0.0}, 0.0, {-29.4, 0.0});
+  w.teammates.push_back(Player(true, 9, {2.0, 26.0}));
+  w.opponents.push_back(Player(false, 6, {10.0, 0.0}));
+  w.opponents.push_back(Player(false, 7, {-28.0, -1.2}, 180.0));
+  w.opponents.push_back(Player(false, 8, {-4.0, 30.0}));  // behind our man
+  w.opponents.push_back(Player(false, 5, {5.0, -25.0}));
+  DecisionContext ctx(w, models_);
+  RuleBasedPlannerOptions off;
+  off.clear_teammate_first_bonus = 0.0;
+  const OnBallAction away = RuleBasedOnBallPlanner(off).Clear(ctx, 3);
+  const OnBallAction to_mate = planner_.Clear(ctx, 3);
+  const double mate_dir = (Vector2D(2.0, 26.0) - w.ball.pos).Angle();
+  const double away_dir = (away.target - w.ball.pos).Angle();
+  const double chosen_dir = (to_mate.target - w.ball.pos).Angle();
+  EXPECT_LT(std::fabs(AngleDiff(chosen_dir, mate_dir)), 20.0)
+      << "chosen " << chosen_dir << " mate " << mate_dir << " away " << away_dir;
+  EXPECT_GT(std::fabs(AngleDiff(away_dir, mate_dir)), 20.0) << "away " << away_dir;
+}
+
+TEST_F(PlannerTest, HoldsUnderPressureOnlyBeyondTheConfiguredLine) {
+  // Pressed from the front by three, no teammate: clear by default; hold
+  // with pressed_hold_min_x = -17.5 at midfield but still clear in our third.
+  RuleBasedPlannerOptions hold;
+  hold.pressed_hold_min_x = -17.5;
+  RuleBasedOnBallPlanner holder(hold);
+  for (const double x : {0.0, -30.0}) {
+    WorldState w = PlayOn(7, {x, 0.0}, 0.0, {x + 0.6, 0.0});
+    w.opponents.push_back(Player(false, 6, {x + 2.0, 0.0}, 180.0));
+    w.opponents.push_back(Player(false, 7, {x + 2.5, 2.0}, 180.0));
+    w.opponents.push_back(Player(false, 8, {x + 2.5, -2.0}, 180.0));
+    w.opponents.push_back(Player(false, 9, {x - 1.0, 2.5}, 0.0));
+    w.opponents.push_back(Player(false, 10, {x - 1.0, -2.5}, 0.0));
+    DecisionContext ctx(w, models_);
+    EXPECT_EQ(planner_.Plan(ctx, {}).kind, OnBallAction::Kind::kClear) << "x " << x;
+    EXPECT_EQ(holder.Plan(ctx, {}).kind,
+              x >= -17.5 ? OnBallAction::Kind::kHold : OnBallAction::Kind::kClear)
+        << "x " << x;
+  }
+}
+
 TEST_F(PlannerTest, PassesNeedALargerMarginOnThePerceptionModel) {
   // A receiver 15 m away, an opponent slid along the lane: every pass safe
   // under perception is safe on fullstate, and some fullstate passes are

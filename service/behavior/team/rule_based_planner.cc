@@ -77,6 +77,19 @@ int RuleBasedOnBallPlanner::OpponentReach(const DecisionContext& ctx, const Vect
   return best;
 }
 
+int RuleBasedOnBallPlanner::TeammateReach(const DecisionContext& ctx, const Vector2D& vel) const {
+  const WorldState& w = ctx.world();
+  const BallKinematics ball{w.ball.pos, vel};
+  int best = kNever;
+  for (const PlayerState& t : w.teammates) {
+    if (t.unum <= 0 || t.pos_count > options_.max_receiver_pos_count) continue;
+    InterceptPlayer ip = ctx.AsInterceptPlayer(t);
+    const InterceptResult r = ctx.models().intercept().Estimate(ip, ball);
+    if (r.reachable()) best = std::min(best, r.cycles);
+  }
+  return best;
+}
+
 std::optional<OnBallAction> RuleBasedOnBallPlanner::BestShot(const DecisionContext& ctx,
                                                              int max_kicks) const {
   const WorldState& w = ctx.world();
@@ -239,20 +252,27 @@ OnBallAction RuleBasedOnBallPlanner::Clear(const DecisionContext& ctx, int max_k
   double best_score = -std::numeric_limits<double>::max();
   for (double off = -options_.clear_half_angle; off <= options_.clear_half_angle + 1e-9;
        off += 15.0) {
-    const double speed = MaxSpeed(ctx, off, max_kicks);
-    if (speed <= 0.0) continue;
-    const Vector2D vel = Vector2D::Polar(speed, off);
-    const int opp = OpponentReach(ctx, vel);
-    const Vector2D land = ctx.models().ball().FuturePos(w.ball.pos, vel, 30);
-    // Out over the touch line is fine only when nothing else is.
-    const double out = std::fabs(land.y) > ctx.sp().pitch_width * 0.5 ? 5.0 : 0.0;
-    const double score = std::min(opp, 30) + 5.0 * std::cos(DegToRad(off)) - out;
-    if (score > best_score) {
-      best_score = score;
-      best.target = land;
-      best.first_speed = speed;
-      best.max_kicks = max_kicks;
-      best.value = score;
+    const double max_speed = MaxSpeed(ctx, off, max_kicks);
+    if (max_speed <= 0.0) continue;
+    const std::array<double, 2> speeds = {max_speed, max_speed * options_.clear_slow_share};
+    for (const double speed : speeds) {
+      if (speed <= 0.0) continue;
+      const Vector2D vel = Vector2D::Polar(speed, off);
+      const int opp = OpponentReach(ctx, vel);
+      const Vector2D land = ctx.models().ball().FuturePos(w.ball.pos, vel, 30);
+      // Out over the touch line is fine only when nothing else is.
+      const bool out = std::fabs(land.y) > ctx.sp().pitch_width * 0.5;
+      double score = std::min(opp, 30) + 5.0 * std::cos(DegToRad(off)) - (out ? 5.0 : 0.0);
+      if (options_.clear_teammate_first_bonus > 0.0 && !out && TeammateReach(ctx, vel) < opp) {
+        score += options_.clear_teammate_first_bonus;
+      }
+      if (score > best_score) {
+        best_score = score;
+        best.target = land;
+        best.first_speed = speed;
+        best.max_kicks = max_kicks;
+        best.value = score;
+      }
     }
   }
   if (best_score == -std::numeric_limits<double>::max()) {
@@ -262,9 +282,19 @@ OnBallAction RuleBasedOnBallPlanner::Clear(const DecisionContext& ctx, int max_k
   return best;
 }
 
+int RuleBasedOnBallPlanner::KicksAllowed(const DecisionContext& ctx,
+                                         const OnBallRequest& request) const {
+  if (request.set_play) return 1;
+  if (options_.one_kick_pressure_cycles <= 0 && options_.two_kick_pressure_cycles <= 0) return 3;
+  const int reach = OpponentReach(ctx, ctx.ball().vel);
+  if (reach <= options_.one_kick_pressure_cycles) return 1;
+  if (reach <= options_.two_kick_pressure_cycles) return 2;
+  return 3;
+}
+
 OnBallAction RuleBasedOnBallPlanner::Plan(const DecisionContext& ctx,
                                           const OnBallRequest& request) {
-  const int max_kicks = request.set_play ? 1 : 3;
+  const int max_kicks = KicksAllowed(ctx, request);
   if (auto shot = BestShot(ctx, max_kicks)) return *shot;
   std::optional<OnBallAction> pass = BestPass(ctx, max_kicks);
   std::optional<OnBallAction> dribble;
@@ -276,7 +306,8 @@ OnBallAction RuleBasedOnBallPlanner::Plan(const DecisionContext& ctx,
   if (dribble) return *dribble;
   if (!request.set_play) {
     const PlayerState* opp = ctx.NearestOpponent(ctx.ball().pos);
-    if (opp == nullptr || opp->pos.Dist(ctx.ball().pos) > options_.hold_safe_dist) {
+    if (opp == nullptr || opp->pos.Dist(ctx.ball().pos) > options_.hold_safe_dist ||
+        ctx.ball().pos.x >= options_.pressed_hold_min_x) {
       OnBallAction hold;
       hold.kind = OnBallAction::Kind::kHold;
       hold.target = ctx.ball().pos;

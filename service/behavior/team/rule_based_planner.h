@@ -56,6 +56,28 @@ struct RuleBasedPlannerOptions {
   // Clear: kick at full speed in the direction (within +-clear_half_angle
   // of +x) farthest from the opponents.
   double clear_half_angle = 75.0;
+  // Pressure: when the fastest opponent (staleness-adjusted) reaches the
+  // ball we hold within this many cycles, every kick of the decision is a
+  // single kick (a 2-3 kick plan is stolen half way: 45 of our 157 lost
+  // possessions in two session-8 matches were clears whose ball was still at
+  // our feet when helios kicked or tackled it); within the second, at most
+  // two kicks. 0 and 0 = always up to three kicks.
+  int one_kick_pressure_cycles = 1;
+  int two_kick_pressure_cycles = 2;
+  // Clear: a direction in which a teammate (seen within
+  // max_receiver_pos_count) reaches the ball before every opponent scores
+  // this much more (a long ball to our own man instead of away from
+  // theirs). 0 = off.
+  double clear_teammate_first_bonus = 10.0;
+  // Pressed with nothing safe, hold the ball (HoldBall keeps it away from
+  // the nearest opponent while teammates get open) instead of clearing it
+  // when the ball is at x >= this (our frame). Clears under pressure: 322
+  // of 6 matches' on-ball decisions had an opponent within 2 m, and most of
+  // those balls went straight to him. Beyond the pitch (the default) = off.
+  double pressed_hold_min_x = 60.0;
+  // Clear: also try each direction at this share of the fastest speed (a
+  // shorter ball our man reaches first). 0 = the fastest speed only.
+  double clear_slow_share = 0.0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
@@ -79,10 +101,16 @@ class RuleBasedOnBallPlanner : public OnBallPlanner {
   // The fastest first speed the kicker can give along `dir` with up to
   // `max_kicks` kicks.
   double MaxSpeed(const DecisionContext& ctx, double dir, int max_kicks) const;
+  // The kicks a decision may take: 1 at set plays, fewer under pressure
+  // (one_kick_pressure_cycles / two_kick_pressure_cycles), else 3.
+  int KicksAllowed(const DecisionContext& ctx, const OnBallRequest& request) const;
   // Cycles the fastest opponent needs to control a ball kicked from the
   // ball's position with `vel` (staleness-adjusted), and the same for a
   // teammate (InterceptResult::kNever when not reachable).
   int OpponentReach(const DecisionContext& ctx, const Vector2D& vel) const;
+  // Cycles the fastest teammate other than the kicker (seen within
+  // max_receiver_pos_count) needs for the same ball.
+  int TeammateReach(const DecisionContext& ctx, const Vector2D& vel) const;
 
   RuleBasedPlannerOptions options_;
 };
