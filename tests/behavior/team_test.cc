@@ -603,6 +603,50 @@ TEST_F(PlannerTest, HoldsUnderPressureOnlyBeyondTheConfiguredLine) {
   }
 }
 
+TEST_F(PlannerTest, HarderPassesBeatOpponentsBesideTheLane) {
+  // pass_fast_end_speed adds candidates: every pass found without it is
+  // still found, and an opponent beside the lane leaves some passes that
+  // only the harder ball makes.
+  RuleBasedPlannerOptions fast;
+  fast.pass_fast_end_speed = 2.0;
+  RuleBasedOnBallPlanner hard(fast);
+  int fast_only = 0;
+  for (double ox = 4.0; ox <= 16.0; ox += 0.5) {
+    for (const double oy : {2.5, 3.5}) {
+      WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+      w.teammates.push_back(Player(true, 9, {18.0, 0.0}));
+      w.opponents.push_back(Player(false, 6, {ox, oy}));
+      DecisionContext ctx(w, models_);
+      const bool slow = planner_.BestPass(ctx, 3).has_value();
+      const bool any = hard.BestPass(ctx, 3).has_value();
+      EXPECT_TRUE(any || !slow) << "opponent " << ox << "," << oy;
+      if (any && !slow) ++fast_only;
+    }
+  }
+  EXPECT_GT(fast_only, 0);
+}
+
+TEST_F(PlannerTest, SlowerClearsAreExtraCandidates) {
+  // clear_slow_share adds a shorter ball per direction: the chosen clear
+  // scores at least as well, and with our man 20 m ahead and their man 15 m
+  // behind him the shorter ball is the one taken.
+  RuleBasedPlannerOptions slow;
+  slow.clear_slow_share = 0.6;
+  RuleBasedOnBallPlanner shorter(slow);
+  WorldState w = PlayOn(4, {-30.0, 0.0}, 0.0, {-29.4, 0.0});
+  w.teammates.push_back(Player(true, 9, {-10.0, 0.0}));
+  w.opponents.push_back(Player(false, 6, {5.0, 0.0}));
+  w.opponents.push_back(Player(false, 7, {-28.0, -1.2}, 180.0));
+  for (const double y : {-20.0, -10.0, 10.0, 20.0}) {
+    w.opponents.push_back(Player(false, 8, {-5.0, y}));
+  }
+  DecisionContext ctx(w, models_);
+  const OnBallAction fast_only = planner_.Clear(ctx, 3);
+  const OnBallAction both = shorter.Clear(ctx, 3);
+  EXPECT_GE(both.value, fast_only.value);
+  EXPECT_LT(both.first_speed, fast_only.first_speed);
+}
+
 TEST_F(PlannerTest, PassesNeedALargerMarginOnThePerceptionModel) {
   // A receiver 15 m away, an opponent slid along the lane: every pass safe
   // under perception is safe on fullstate, and some fullstate passes are

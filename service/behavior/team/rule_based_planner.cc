@@ -159,28 +159,33 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPass(const DecisionConte
       const double dist = p.Dist(w.ball.pos);
       const double dir = (p - w.ball.pos).Angle();
       const double max_speed = MaxSpeed(ctx, dir, max_kicks);
-      const double want = options_.pass_end_speed + dist * (1.0 - sp.ball_decay);
-      const double speed = std::min(want, max_speed);
-      if (speed < 0.6) continue;
-      const Vector2D vel = Vector2D::Polar(speed, dir);
-      InterceptPlayer ip = ctx.AsInterceptPlayer(t);
-      const InterceptResult tr = ctx.models().intercept().Estimate(ip, {w.ball.pos, vel});
-      if (!tr.reachable()) continue;
-      const OneKickResult one = km.BestOneKick(g, dir);
-      const int delay = (one.possible && one.speed >= speed - 1e-6) ? 0 : 1;
-      const int opp = OpponentReach(ctx, vel);
-      const int margin = (opp == kNever ? 100 : opp - delay) - tr.cycles;
-      if (margin < need_margin) continue;
-      const double value = FieldValue(tr.ball_pos, sp) + 0.3 * std::min(margin, 5);
-      if (!best || value > best->value) {
-        OnBallAction a;
-        a.kind = OnBallAction::Kind::kPass;
-        a.target = tr.ball_pos;
-        a.first_speed = speed;
-        a.max_kicks = max_kicks;
-        a.receiver_unum = t.unum;
-        a.value = value;
-        best = a;
+      const std::array<double, 2> end_speeds = {options_.pass_end_speed,
+                                                options_.pass_fast_end_speed};
+      for (const double end_speed : end_speeds) {
+        if (end_speed <= 0.0) continue;
+        const double want = end_speed + dist * (1.0 - sp.ball_decay);
+        const double speed = std::min(want, max_speed);
+        if (speed < 0.6) continue;
+        const Vector2D vel = Vector2D::Polar(speed, dir);
+        InterceptPlayer ip = ctx.AsInterceptPlayer(t);
+        const InterceptResult tr = ctx.models().intercept().Estimate(ip, {w.ball.pos, vel});
+        if (!tr.reachable()) continue;
+        const OneKickResult one = km.BestOneKick(g, dir);
+        const int delay = (one.possible && one.speed >= speed - 1e-6) ? 0 : 1;
+        const int opp = OpponentReach(ctx, vel);
+        const int margin = (opp == kNever ? 100 : opp - delay) - tr.cycles;
+        if (margin < need_margin) continue;
+        const double value = FieldValue(tr.ball_pos, sp) + 0.3 * std::min(margin, 5);
+        if (!best || value > best->value) {
+          OnBallAction a;
+          a.kind = OnBallAction::Kind::kPass;
+          a.target = tr.ball_pos;
+          a.first_speed = speed;
+          a.max_kicks = max_kicks;
+          a.receiver_unum = t.unum;
+          a.value = value;
+          best = a;
+        }
       }
     }
   }

@@ -78,6 +78,9 @@ struct RuleBasedPlannerOptions {
   // Clear: also try each direction at this share of the fastest speed (a
   // shorter ball our man reaches first). 0 = the fastest speed only.
   double clear_slow_share = 0.0;
+  // Passes: also try each point with the ball arriving at this speed (a
+  // harder pass that leaves the opponents less time). 0 = off.
+  double pass_fast_end_speed = 0.0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
