@@ -10,6 +10,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,8 +78,18 @@ std::vector<std::string> RecordedParams() {
   return out;
 }
 
+// The test's directory for the coach's output, removed at the end.
+struct ScopedTempDir {
+  std::string path = MakeTempDir("ss2d-coach-test");
+  ~ScopedTempDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
 TEST(CoachProcessTest, SubstitutesAnswersThinksAndExitsAtTimeOver) {
-  const std::string dir = MakeTempDir("ss2d-coach-test");
+  const ScopedTempDir tmp;
+  const std::string& dir = tmp.path;
   TestSocket init_port;
   TestSocket coach_port;  // the server's port for this coach
   auto coach =
@@ -139,7 +150,8 @@ TEST(CoachProcessTest, SubstitutesAnswersThinksAndExitsAtTimeOver) {
 }
 
 TEST(CoachProcessTest, NoServerExitsWithOne) {
-  const std::string dir = MakeTempDir("ss2d-coach-test");
+  const ScopedTempDir tmp;
+  const std::string& dir = tmp.path;
   TestSocket silent;
   auto coach = ChildProcess::Spawn({kBin + "/ss2d-coach", "--port=" + std::to_string(silent.port()),
                                     "--team=E2E", "--init_timeout_ms=300"},
