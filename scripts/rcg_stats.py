@@ -1,0 +1,183 @@
+#!/usr/bin/env python3
+"""Field position, possession and shots of our side (left) from rcssserver .rcg logs.
+
+Usage: scripts/rcg_stats.py RUN_DIR...      (a scripts/run_eval.sh OUT: m01/, m02/, ...)
+       scripts/rcg_stats.py FILE.rcg...
+
+One line per argument, summed over its finished matches (incomplete.rcg is skipped):
+  goals          for-against, and against per match
+  att / def      share of the play_on cycles with the ball in their / our third
+                 (|x| > 17.5 m)
+  poss/match     our possessions: runs of our kicks in play_on until their kick
+  kicks/poss     our kicks per possession
+  reach-att      share of our possessions in which the ball got into their third
+  shots          balls of either side heading into the goal mouth (|y| < 7.01 at
+                 the goal line, projected with ball_decay 0.94) at > 1 m/cycle
+
+When a match directory holds a world trace (WORLD_TRACE=1: m01/trace/*.jsonl), the
+line after it counts how our possessions ended: the opponent's first kick or tackle
+after ours came with the ball at one of our players' feet ("steal", within 1.1 m the
+cycle before) or as a free ball, by the on-ball intent of our last kicker.
+"""
+import collections
+import glob
+import json
+import math
+import os
+import re
+import sys
+
+PLAYER = re.compile(
+    r'\(\((l|r) (\d+)\) (\d+) (0x[0-9a-f]+) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+)'
+    r'[^()]*(?:\([^()]*\)\s*)*?\(c (\d+) (\d+) (\d+) (\d+) (\d+)')
+BALL = re.compile(r'\(\(b\) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+)\)')
+THIRD = 17.5
+GOAL_X = 52.5
+GOAL_HALF = 7.01
+DECAY = 0.94
+
+
+def shot_side(bx, by, vx, vy):
+    """'us' / 'them' when the ball is heading into their / our goal mouth."""
+    if abs(vx) <= 1.0:
+        return None
+    x, y = bx, by
+    for _ in range(50):
+        x += vx
+        y += vy
+        vx *= DECAY
+        vy *= DECAY
+        if abs(x) > GOAL_X:
+            if abs(y) >= GOAL_HALF:
+                return None
+            return 'us' if x > 0 else 'them'
+    return None
+
+
+def load_intents(match_dir):
+    intents = {}
+    for path in glob.glob(os.path.join(match_dir, 'trace', '*.jsonl')):
+        with open(path) as f:
+            for line in f:
+                try:
+                    j = json.loads(line)
+                except ValueError:
+                    continue  # a line cut at the end of the match
+                intent = j.get('decision', {}).get('intent', '')
+                if intent.startswith('on_ball'):
+                    intents[(j['cycle'], j['unum'])] = intent
+    return intents
+
+
+def match_stats(rcg, intents, s):
+    prev = {}
+    mode = ''
+    cur = None  # [side, kicks, reached their third]
+    in_shot = None
+    last_ours = None
+    prev_pos = {}
+    prev_ball = None
+    with open(rcg, errors='ignore') as f:
+        for line in f:
+            if line.startswith('(playmode'):
+                mode = line.split()[2].rstrip(')')
+                if mode == 'goal_l':
+                    s['gf'] += 1
+                elif mode == 'goal_r':
+                    s['ga'] += 1
+                continue
+            if not line.startswith('(show'):
+                continue
+            b = BALL.search(line)
+            if not b:
+                continue
+            bx, by, vx, vy = map(float, b.groups())
+            play_on = mode == 'play_on'
+            if play_on:
+                s['cycles'] += 1
+                s['att'] += bx > THIRD
+                s['def'] += bx < -THIRD
+                side = shot_side(bx, by, vx, vy)
+                if side and side != in_shot:
+                    s['shots_' + side] += 1
+                in_shot = side
+            if cur and cur[0] == 'l' and bx > THIRD:
+                cur[2] = True
+            pos = {}
+            for m in PLAYER.finditer(line):
+                key = (m.group(1), int(m.group(2)))
+                kicks, tackles = int(m.group(9)), int(m.group(13))
+                pos[key] = (float(m.group(5)), float(m.group(6)))
+                kicked = key in prev and kicks > prev[key][0]
+                acted = key in prev and (kicked or tackles > prev[key][1])
+                prev[key] = (kicks, tackles)
+                if not play_on:
+                    continue
+                if kicked and (cur is None or cur[0] != key[0]):
+                    if cur and cur[0] == 'l':
+                        s['poss'] += 1
+                        s['poss_kicks'] += cur[1]
+                        s['poss_att'] += cur[2]
+                    cur = [key[0], 0, bx > THIRD]
+                if kicked:
+                    cur[1] += 1
+                if not acted:
+                    continue
+                if key[0] == 'l':
+                    last_ours = (int(line.split()[1]), key[1])
+                elif last_ours is not None:
+                    near = min((math.dist(prev_ball, p) for k, p in prev_pos.items() if k[0] == 'l'),
+                               default=99.0) if prev_ball else 99.0
+                    how = 'steal' if near < 1.1 else 'free'
+                    intent = '?'
+                    for c in range(last_ours[0] - 1, last_ours[0] - 4, -1):
+                        if (c, last_ours[1]) in intents:
+                            intent = intents[(c, last_ours[1])]
+                            break
+                    s['loss'][(how, intent)] += 1
+                    last_ours = None
+            prev_pos = pos
+            prev_ball = (bx, by)
+
+
+def run(arg):
+    if os.path.isdir(arg):
+        rcgs = [r for r in sorted(glob.glob(os.path.join(arg, 'm*', '*.rcg')))
+                if not r.endswith('incomplete.rcg')]
+        if not rcgs:
+            rcgs = [r for r in glob.glob(os.path.join(arg, '*.rcg'))
+                    if not r.endswith('incomplete.rcg')]
+    else:
+        rcgs = [arg]
+    s = collections.Counter()
+    s['loss'] = collections.Counter()
+    traced = False
+    for rcg in rcgs:
+        intents = load_intents(os.path.dirname(rcg))
+        traced = traced or bool(intents)
+        match_stats(rcg, intents, s)
+    n = max(len(rcgs), 1)
+    print('%-24s %2d matches  goals %d-%d (%.2f against)  att %.1f%% def %.1f%%  '
+          'poss/match %.0f kicks/poss %.2f reach-att %.1f%%  shots us %.1f them %.1f /match' % (
+              os.path.basename(arg.rstrip('/')), len(rcgs), s['gf'], s['ga'], s['ga'] / n,
+              100 * s['att'] / max(s['cycles'], 1), 100 * s['def'] / max(s['cycles'], 1),
+              s['poss'] / n, s['poss_kicks'] / max(s['poss'], 1),
+              100 * s['poss_att'] / max(s['poss'], 1), s['shots_us'] / n, s['shots_them'] / n))
+    if traced:
+        losses = sorted(s['loss'].items(), key=lambda kv: -kv[1])
+        print('  possessions lost per match: ' + ', '.join(
+            '%s %s %.1f' % (how, intent.replace('on_ball_', ''), v / n)
+            for (how, intent), v in losses[:8]))
+
+
+def main(argv):
+    if len(argv) < 2 or argv[1] in ('-h', '--help'):
+        print(__doc__.strip())
+        return 0 if len(argv) >= 2 else 2
+    for arg in argv[1:]:
+        run(arg)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv))
