@@ -151,6 +151,7 @@ SS2D_STRATEGY_FIELD(rules, clear_teammate_first_bonus, rules.clear_teammate_firs
 SS2D_STRATEGY_FIELD(rules, pressed_hold_min_x, rules.pressed_hold_min_x)
 SS2D_STRATEGY_FIELD(rules, clear_slow_share, rules.clear_slow_share)
 SS2D_STRATEGY_FIELD(rules, pass_fast_end_speed, rules.pass_fast_end_speed)
+SS2D_STRATEGY_FIELD(rules, clear_angle_step, rules.clear_angle_step)
 SS2D_STRATEGY_FIELD(team, position_dist_thr, position_dist_thr)
 SS2D_STRATEGY_FIELD(team, block_dist_thr, block_dist_thr)
 SS2D_STRATEGY_FIELD(team, far_from_play_dist, far_from_play_dist)

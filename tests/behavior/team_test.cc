@@ -645,6 +645,10 @@ TEST_F(PlannerTest, SlowerClearsAreExtraCandidates) {
   const OnBallAction both = shorter.Clear(ctx, 3);
   EXPECT_GE(both.value, fast_only.value);
   EXPECT_LT(both.first_speed, fast_only.first_speed);
+  // A finer angle step (a divisor of the default) only adds directions.
+  RuleBasedPlannerOptions fine;
+  fine.clear_angle_step = 7.5;
+  EXPECT_GE(RuleBasedOnBallPlanner(fine).Clear(ctx, 3).value, fast_only.value);
 }
 
 TEST_F(PlannerTest, PassesNeedALargerMarginOnThePerceptionModel) {

@@ -255,8 +255,9 @@ OnBallAction RuleBasedOnBallPlanner::Clear(const DecisionContext& ctx, int max_k
   OnBallAction best;
   best.kind = OnBallAction::Kind::kClear;
   double best_score = -std::numeric_limits<double>::max();
+  const double step = std::max(options_.clear_angle_step, 1.0);
   for (double off = -options_.clear_half_angle; off <= options_.clear_half_angle + 1e-9;
-       off += 15.0) {
+       off += step) {
     const double max_speed = MaxSpeed(ctx, off, max_kicks);
     if (max_speed <= 0.0) continue;
     const std::array<double, 2> speeds = {max_speed, max_speed * options_.clear_slow_share};

@@ -81,6 +81,8 @@ struct RuleBasedPlannerOptions {
   // Passes: also try each point with the ball arriving at this speed (a
   // harder pass that leaves the opponents less time). 0 = off.
   double pass_fast_end_speed = 0.0;
+  // Clear: directions this far apart (degrees, at least 1).
+  double clear_angle_step = 15.0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
