@@ -5,7 +5,9 @@
 // the best safe pass (direct or leading, receiver's intercept before every
 // opponent's by `pass_margin` cycles, from the physics InterceptEstimator)
 // or forward dribble, whichever gains more by a simple field value; else
-// hold when nobody presses; else clear away from the opponents. All
+// hold when nobody presses; else clear: toward a teammate who reaches the
+// ball first when there is one, else away from the opponents. Pressed (an
+// opponent about to reach the ball), every kick is a single kick. All
 // reach times come from the InterceptEstimator on the kicked ball.
 // Stateless apart from options; thread-safe in practice (const use).
 #ifndef SS2D_SERVICE_BEHAVIOR_TEAM_RULE_BASED_PLANNER_H_
@@ -54,20 +56,21 @@ struct RuleBasedPlannerOptions {
   // Hold when no opponent is within this (metres) and nothing else works.
   double hold_safe_dist = 5.0;
   // Clear: kick at full speed in the direction (within +-clear_half_angle
-  // of +x) farthest from the opponents.
+  // of +x) farthest from the opponents (see clear_teammate_first_bonus).
   double clear_half_angle = 75.0;
   // Pressure: when the fastest opponent (staleness-adjusted) reaches the
   // ball we hold within this many cycles, every kick of the decision is a
-  // single kick (a 2-3 kick plan is stolen half way: 45 of our 157 lost
-  // possessions in two session-8 matches were clears whose ball was still at
-  // our feet when helios kicked or tackled it); within the second, at most
-  // two kicks. 0 and 0 = always up to three kicks.
+  // single kick (the opponent gets to the ball between the kicks of a 2-3
+  // kick plan); within the second, at most two kicks. 0 and 0 = always up
+  // to three kicks. Alone it moved nothing measurable (session 8: 0-48 in
+  // 6 matches): the clears stolen at our feet were mostly one kick already.
   int one_kick_pressure_cycles = 1;
   int two_kick_pressure_cycles = 2;
   // Clear: a direction in which a teammate (seen within
   // max_receiver_pos_count) reaches the ball before every opponent scores
   // this much more (a long ball to our own man instead of away from
-  // theirs). 0 = off.
+  // theirs; session 8: 5.85 goals against a match over 20 matches, 7.25
+  // before). 0 = off.
   double clear_teammate_first_bonus = 10.0;
   // Pressed with nothing safe, hold the ball (HoldBall keeps it away from
   // the nearest opponent while teammates get open) instead of clearing it
