@@ -33,6 +33,7 @@ configMapGenerator:
       - strategies/rules_near_chase.textproto
       - strategies/rules_view_contest.textproto
       - strategies/rules_int_angle.textproto
+      - strategies/rules_clear2.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain
