@@ -148,6 +148,7 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPass(const DecisionConte
     if (t.pos.x > w.offside_line_x && t.pos.x > w.ball.pos.x) continue;  // offside
     const double d0 = t.pos.Dist(w.ball.pos);
     if (d0 < options_.pass_min_dist || d0 > options_.pass_max_dist) continue;
+    const InterceptPlayer receiver = ctx.AsInterceptPlayer(t);
     const Vector2D to_goal = (Vector2D(sp.pitch_length * 0.5, 0.0) - t.pos).WithLength(1.0);
     const std::array<Vector2D, 4> points = {
         t.pos + t.vel, t.pos + to_goal * options_.lead_dist,
@@ -159,18 +160,20 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPass(const DecisionConte
       const double dist = p.Dist(w.ball.pos);
       const double dir = (p - w.ball.pos).Angle();
       const double max_speed = MaxSpeed(ctx, dir, max_kicks);
+      const OneKickResult one = km.BestOneKick(g, dir);
       const std::array<double, 2> end_speeds = {options_.pass_end_speed,
                                                 options_.pass_fast_end_speed};
+      double tried_speed = -1.0;
       for (const double end_speed : end_speeds) {
         if (end_speed <= 0.0) continue;
         const double want = end_speed + dist * (1.0 - sp.ball_decay);
         const double speed = std::min(want, max_speed);
-        if (speed < 0.6) continue;
+        // Both capped at the fastest kick: the same ball, already scored.
+        if (speed < 0.6 || std::fabs(speed - tried_speed) < 1e-9) continue;
+        tried_speed = speed;
         const Vector2D vel = Vector2D::Polar(speed, dir);
-        InterceptPlayer ip = ctx.AsInterceptPlayer(t);
-        const InterceptResult tr = ctx.models().intercept().Estimate(ip, {w.ball.pos, vel});
+        const InterceptResult tr = ctx.models().intercept().Estimate(receiver, {w.ball.pos, vel});
         if (!tr.reachable()) continue;
-        const OneKickResult one = km.BestOneKick(g, dir);
         const int delay = (one.possible && one.speed >= speed - 1e-6) ? 0 : 1;
         const int opp = OpponentReach(ctx, vel);
         const int margin = (opp == kNever ? 100 : opp - delay) - tr.cycles;
