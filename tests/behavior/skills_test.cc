@@ -376,6 +376,84 @@ TEST_F(SkillsTest, ViewKeepsTheBallInSightAndNarrowsNearIt) {
   EXPECT_FALSE(again.change_view.has_value());
 }
 
+TEST_F(SkillsTest, ViewNeedNotHoldABallAtTheFeet) {
+  // The ball 1 m behind the player, an opponent nobody has seen for 8
+  // cycles 10 m ahead. Kept in the cone, the ball pulls the neck round to
+  // it; felt (inside visible_distance next cycle), the neck may face the
+  // opponent instead.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {-1.0, 0.0});
+  PlayerState o = Player(false, 9, {10.0, 0.0});
+  o.pos_count = 8;
+  w.opponents.push_back(o);
+  DecisionContext ctx(w, models_);
+  const auto face_after = [&](const ViewOptions& options, const BodyCmd& body) {
+    ViewControl view(options);
+    PlayerCommands cmds;
+    cmds.body = body;
+    view.Apply(ctx, {}, &cmds);
+    EXPECT_TRUE(cmds.turn_neck.has_value());
+    return w.self.body + w.self.neck + cmds.turn_neck.value_or(0.0);
+  };
+  ViewOptions kept;
+  EXPECT_GT(std::fabs(face_after(kept, TurnCmd{0.0})), 60.0);
+  ViewOptions felt;
+  felt.feel_ball_dist = 2.5;
+  EXPECT_LT(std::fabs(face_after(felt, TurnCmd{0.0})), 25.0);
+  // After our own kick the ball leaves: keep it in view.
+  EXPECT_GT(std::fabs(face_after(felt, KickCmd{50.0, 180.0})), 60.0);
+  // A ball 4 m away is not felt.
+  w.ball.pos = Vector2D(-4.0, 0.0);
+  DecisionContext far(w, models_);
+  ViewControl view(felt);
+  PlayerCommands cmds;
+  cmds.body = TurnCmd{0.0};
+  view.Apply(far, {}, &cmds);
+  ASSERT_TRUE(cmds.turn_neck.has_value());
+  EXPECT_GT(std::fabs(w.self.body + w.self.neck + *cmds.turn_neck), 60.0);
+}
+
+TEST_F(SkillsTest, ViewScansDirectionsItHasNotLookedAt) {
+  // Nothing to look at but a felt ball: with scanning on, the neck sweeps
+  // both sides within a few cycles and covers what it had not looked at;
+  // with it off, it stays put.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.7, 0.0});
+  ViewOptions options;
+  options.feel_ball_dist = 2.5;
+  options.scan_weight = 0.2;
+  ViewControl view(options);
+  double min_face = 180.0, max_face = -180.0;
+  for (int i = 0; i < 8; ++i) {
+    DecisionContext ctx(w, models_);
+    PlayerCommands cmds;
+    cmds.body = TurnCmd{0.0};
+    view.Apply(ctx, {}, &cmds);
+    ASSERT_TRUE(cmds.turn_neck.has_value());
+    w.self.neck += *cmds.turn_neck;
+    min_face = std::min(min_face, w.self.neck);
+    max_face = std::max(max_face, w.self.neck);
+    EXPECT_EQ(view.ScanStaleness(w.self.body + w.self.neck, w.cycle), 0);
+    w.cycle += 1;
+  }
+  EXPECT_LT(min_face, -45.0);
+  EXPECT_GT(max_face, 45.0);
+  // Behind the player (outside every neck angle's cone) stays unscanned.
+  EXPECT_GT(view.ScanStaleness(180.0, w.cycle), 100);
+
+  ViewOptions off;
+  off.feel_ball_dist = 2.5;
+  ViewControl still(off);
+  w.self.neck = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    DecisionContext ctx(w, models_);
+    PlayerCommands cmds;
+    cmds.body = TurnCmd{0.0};
+    still.Apply(ctx, {}, &cmds);
+    ASSERT_TRUE(cmds.turn_neck.has_value());
+    EXPECT_NEAR(*cmds.turn_neck, 0.0, 1e-9);
+    w.cycle += 1;
+  }
+}
+
 TEST_F(SkillsTest, ViewNarrowsWhileTheBallIsContestedWithinReach) {
   // The ball 16 m away, standing: normal view unless it is contested.
   WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {16.0, 0.0});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
 #include "service/behavior/skills/go_to_point.h"
 
@@ -80,7 +81,19 @@ void ViewControl::Apply(const DecisionContext& ctx, const std::vector<LookTarget
     }
   }
 
-  const bool keep_ball = ball_dist < options_.keep_ball_dist;
+  if (options_.scan_weight > 0.0) {
+    for (int b = 0; b < kScanBins; ++b) {
+      const double deg = -180.0 + (b + 0.5) * (360.0 / kScanBins);
+      targets.push_back({eye + Vector2D::Polar(options_.scan_dist, deg), options_.scan_weight,
+                         ScanStaleness(deg, w.cycle)});
+    }
+  }
+
+  // (After our own kick the ball leaves: keep it in view then.)
+  const bool felt = options_.feel_ball_dist > 0.0 && !std::holds_alternative<KickCmd>(out->body) &&
+                    !std::holds_alternative<TackleCmd>(out->body) &&
+                    ball_next.Dist(eye) < options_.feel_ball_dist;
+  const bool keep_ball = ball_dist < options_.keep_ball_dist && !felt;
   const double ball_dir = (ball_next - eye).Angle();
   double best_neck = 0.0;
   double best_score = -1.0;
@@ -106,6 +119,25 @@ void ViewControl::Apply(const DecisionContext& ctx, const std::vector<LookTarget
     best_neck = std::clamp(AngleDiff(ball_dir, body_next), sp.min_neck_angle, sp.max_neck_angle);
   }
   out->turn_neck = std::clamp(best_neck - self.neck, sp.min_neck_moment, sp.max_neck_moment);
+  if (options_.scan_weight > 0.0) {
+    const double face = body_next + self.neck + *out->turn_neck;
+    const double full = ViewHalfAngle(width);
+    for (int b = 0; b < kScanBins; ++b) {
+      const double deg = -180.0 + (b + 0.5) * (360.0 / kScanBins);
+      if (std::fabs(AngleDiff(deg, face)) <= full) scanned_[b] = w.cycle + 1;
+    }
+  }
+}
+
+int ViewControl::ScanBin(double deg) const {
+  const double a = NormalizeAngle(deg) + 180.0;  // [0, 360]
+  return std::clamp(static_cast<int>(a / (360.0 / kScanBins)), 0, kScanBins - 1);
+}
+
+int ViewControl::ScanStaleness(double deg, int cycle) const {
+  const int seen = scanned_[ScanBin(deg)];
+  if (seen == 0 || cycle + 1 < seen) return 1000;
+  return cycle + 1 - seen;
 }
 
 }  // namespace ss2d

@@ -11,11 +11,19 @@
 // (every second cycle, 120 deg); with contest_narrow_dist set, also narrow
 // while the ball is contested within that distance (a player of either team
 // within contest_player_dist of it), so a kick there is seen the next
-// cycle. Stateful only to avoid resending the same change_view; one per
-// player; not thread-safe.
+// cycle. With feel_ball_dist set, a ball that will be within that distance
+// next cycle (inside the server's visible_distance, so it is in every see
+// whatever the neck) need not be in the cone. With scan_weight set, every
+// 10-degree direction around the player is a target of that weight whose
+// staleness is the cycles since the cone last covered it, so a player who
+// looks at the ball also scans for opponents nobody has seen (session 9:
+// 64 of 81 dribbles lost as free balls went to an opponent the dribbler's
+// world had no one within 4 m of). Stateful (the last change_view sent and
+// the scan memory); one per player; not thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_SKILLS_VIEW_CONTROL_H_
 #define SS2D_SERVICE_BEHAVIOR_SKILLS_VIEW_CONTROL_H_
 
+#include <array>
 #include <vector>
 
 #include "service/action/player_commands.h"
@@ -54,6 +62,14 @@ struct ViewOptions {
   // within contest_player_dist of the ball (0: off; helios-base: 20 / 5).
   double contest_narrow_dist = 0.0;
   double contest_player_dist = 5.0;
+  // The ball need not be in the view cone when its next position is within
+  // this of the eye's next position (metres; keep it below the server's
+  // visible_distance, 3 m, by the movement noise). 0 = always keep it.
+  double feel_ball_dist = 0.0;
+  // Weight of each unscanned 10-degree direction (a target scan_dist
+  // metres out). 0 = off.
+  double scan_weight = 0.0;
+  double scan_dist = 10.0;
 };
 
 class ViewControl {
@@ -67,7 +83,16 @@ class ViewControl {
   // The view width for this situation.
   ViewWidthCmd ChooseWidth(const DecisionContext& ctx) const;
 
+  // Cycles since the view cone last covered global direction `deg`
+  // (kScanBins bins; a large value when never).
+  int ScanStaleness(double deg, int cycle) const;
+
+  static constexpr int kScanBins = 36;
+
  private:
+  int ScanBin(double deg) const;
+
+  std::array<int, kScanBins> scanned_{};  // cycle + 1 of the last look; 0 = never
   ViewOptions options_;
   bool sent_ = false;
   ViewWidthCmd last_ = ViewWidthCmd::kNormal;
