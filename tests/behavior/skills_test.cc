@@ -412,6 +412,34 @@ TEST_F(SkillsTest, ViewNeedNotHoldABallAtTheFeet) {
   EXPECT_GT(std::fabs(w.self.body + w.self.neck + *cmds.turn_neck), 60.0);
 }
 
+TEST_F(SkillsTest, ViewGlancesAwayFromABallItHasJustSeen) {
+  // The ball 10 m ahead, seen this cycle; an opponent nobody has seen for
+  // 8 cycles 10 m to the left (90 deg off the ball, so no cone holds both).
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {10.0, 0.0});
+  PlayerState o = Player(false, 9, {0.0, 10.0});
+  o.pos_count = 8;
+  w.opponents.push_back(o);
+  ViewOptions options;
+  options.ball_glance_count = 0;
+  const auto face = [&](const WorldState& world) {
+    DecisionContext ctx(world, models_);
+    ViewControl view(options);
+    PlayerCommands cmds;
+    cmds.body = TurnCmd{0.0};
+    view.Apply(ctx, {}, &cmds);
+    EXPECT_TRUE(cmds.turn_neck.has_value());
+    return world.self.body + world.self.neck + cmds.turn_neck.value_or(0.0);
+  };
+  EXPECT_GT(face(w), 60.0);  // looks at the opponent
+  // Seen a cycle ago: back to the ball.
+  w.ball.pos_count = 1;
+  EXPECT_LT(std::fabs(face(w)), 30.0);
+  // Seen now, but a player stands at it (it may be kicked): the ball.
+  w.ball.pos_count = 0;
+  w.teammates.push_back(Player(true, 8, {10.5, 0.5}));
+  EXPECT_LT(std::fabs(face(w)), 30.0);
+}
+
 TEST_F(SkillsTest, ViewScansDirectionsItHasNotLookedAt) {
   // Nothing to look at but a felt ball: with scanning on, the neck sweeps
   // both sides within a few cycles and covers what it had not looked at;

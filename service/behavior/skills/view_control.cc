@@ -89,11 +89,19 @@ void ViewControl::Apply(const DecisionContext& ctx, const std::vector<LookTarget
     }
   }
 
-  // (After our own kick the ball leaves: keep it in view then.)
-  const bool felt = options_.feel_ball_dist > 0.0 && !std::holds_alternative<KickCmd>(out->body) &&
-                    !std::holds_alternative<TackleCmd>(out->body) &&
-                    ball_next.Dist(eye) < options_.feel_ball_dist;
-  const bool keep_ball = ball_dist < options_.keep_ball_dist && !felt;
+  // (After our own kick or tackle the ball leaves: keep it in view then.)
+  const bool own_touch =
+      std::holds_alternative<KickCmd>(out->body) || std::holds_alternative<TackleCmd>(out->body);
+  const bool felt =
+      options_.feel_ball_dist > 0.0 && !own_touch && ball_next.Dist(eye) < options_.feel_ball_dist;
+  bool glance = options_.ball_glance_count >= 0 && !own_touch &&
+                w.ball.pos_count <= options_.ball_glance_count;
+  for (const std::vector<PlayerState>* team : {&w.teammates, &w.opponents}) {
+    for (const PlayerState& p : *team) {
+      if (glance && (p.pos + p.vel).Dist(ball_next) < options_.glance_free_dist) glance = false;
+    }
+  }
+  const bool keep_ball = ball_dist < options_.keep_ball_dist && !felt && !glance;
   const double ball_dir = (ball_next - eye).Angle();
   double best_neck = 0.0;
   double best_score = -1.0;

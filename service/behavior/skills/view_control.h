@@ -13,7 +13,9 @@
 // within contest_player_dist of it), so a kick there is seen the next
 // cycle. With feel_ball_dist set, a ball that will be within that distance
 // next cycle (inside the server's visible_distance, so it is in every see
-// whatever the neck) need not be in the cone. With scan_weight set, every
+// whatever the neck) need not be in the cone; with ball_glance_count set,
+// neither need a ball seen that recently which nobody else can kick before
+// the next see. With scan_weight set, every
 // 10-degree direction around the player is a target of that weight whose
 // staleness is the cycles since the cone last covered it, so a player who
 // looks at the ball also scans for opponents nobody has seen (session 9:
@@ -70,6 +72,12 @@ struct ViewOptions {
   // metres out). 0 = off.
   double scan_weight = 0.0;
   double scan_dist = 10.0;
+  // The ball need not be in the cone for one see when it was seen within
+  // this many cycles (its pos_count) and no other player is within
+  // glance_free_dist of its next position (nobody can kick it meanwhile;
+  // helios-base's Neck_TurnToBallOrScan(0)). -1 = off.
+  int ball_glance_count = -1;
+  double glance_free_dist = 2.0;
 };
 
 class ViewControl {
