@@ -438,6 +438,9 @@ TEST_F(SkillsTest, ViewGlancesAwayFromABallItHasJustSeen) {
   w.ball.pos_count = 0;
   w.teammates.push_back(Player(true, 8, {10.5, 0.5}));
   EXPECT_LT(std::fabs(face(w)), 30.0);
+  // ... unless the ball is beyond glance_check_dist.
+  options.glance_check_dist = 8.0;
+  EXPECT_GT(face(w), 60.0);
 }
 
 TEST_F(SkillsTest, ViewScansDirectionsItHasNotLookedAt) {

@@ -98,7 +98,10 @@ void ViewControl::Apply(const DecisionContext& ctx, const std::vector<LookTarget
                 w.ball.pos_count <= options_.ball_glance_count;
   for (const std::vector<PlayerState>* team : {&w.teammates, &w.opponents}) {
     for (const PlayerState& p : *team) {
-      if (glance && (p.pos + p.vel).Dist(ball_next) < options_.glance_free_dist) glance = false;
+      if (glance && ball_dist < options_.glance_check_dist &&
+          (p.pos + p.vel).Dist(ball_next) < options_.glance_free_dist) {
+        glance = false;
+      }
     }
   }
   const bool keep_ball = ball_dist < options_.keep_ball_dist && !felt && !glance;

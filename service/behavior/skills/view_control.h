@@ -78,6 +78,10 @@ struct ViewOptions {
   // helios-base's Neck_TurnToBallOrScan(0)). -1 = off.
   int ball_glance_count = -1;
   double glance_free_dist = 2.0;
+  // ... that check only while the ball is within this of the eye (metres):
+  // farther, glance even when somebody may kick it (helios-base's
+  // off-ball neck does).
+  double glance_check_dist = 1000.0;
 };
 
 class ViewControl {
