@@ -34,6 +34,8 @@ configMapGenerator:
       - strategies/rules_view_contest.textproto
       - strategies/rules_int_angle.textproto
       - strategies/rules_clear2.textproto
+      - strategies/rules_ball_in_view.textproto
+      - strategies/rules_scan.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain

@@ -395,14 +395,18 @@ TEST_F(SkillsTest, ViewNeedNotHoldABallAtTheFeet) {
     return w.self.body + w.self.neck + cmds.turn_neck.value_or(0.0);
   };
   ViewOptions kept;
+  kept.feel_ball_dist = 0.0;
+  kept.ball_glance_cycles = 0;
   EXPECT_GT(std::fabs(face_after(kept, TurnCmd{0.0})), 60.0);
-  ViewOptions felt;
-  felt.feel_ball_dist = 2.5;
+  ViewOptions felt;  // the default
+  EXPECT_EQ(felt.feel_ball_dist, 2.5);
   EXPECT_LT(std::fabs(face_after(felt, TurnCmd{0.0})), 25.0);
   // After our own kick the ball leaves: keep it in view.
   EXPECT_GT(std::fabs(face_after(felt, KickCmd{50.0, 180.0})), 60.0);
-  // A ball 4 m away is not felt.
+  // A ball 4 m away is not felt (and, seen two cycles ago, not one to
+  // glance away from either).
   w.ball.pos = Vector2D(-4.0, 0.0);
+  w.ball.pos_count = 2;
   DecisionContext far(w, models_);
   ViewControl view(felt);
   PlayerCommands cmds;
@@ -420,7 +424,7 @@ TEST_F(SkillsTest, ViewGlancesAwayFromABallItHasJustSeen) {
   o.pos_count = 8;
   w.opponents.push_back(o);
   ViewOptions options;
-  options.ball_glance_count = 0;
+  options.ball_glance_cycles = 1;
   const auto face = [&](const WorldState& world) {
     DecisionContext ctx(world, models_);
     ViewControl view(options);

@@ -94,8 +94,7 @@ void ViewControl::Apply(const DecisionContext& ctx, const std::vector<LookTarget
       std::holds_alternative<KickCmd>(out->body) || std::holds_alternative<TackleCmd>(out->body);
   const bool felt =
       options_.feel_ball_dist > 0.0 && !own_touch && ball_next.Dist(eye) < options_.feel_ball_dist;
-  bool glance = options_.ball_glance_count >= 0 && !own_touch &&
-                w.ball.pos_count <= options_.ball_glance_count;
+  bool glance = !own_touch && w.ball.pos_count < options_.ball_glance_cycles;
   for (const std::vector<PlayerState>* team : {&w.teammates, &w.opponents}) {
     for (const PlayerState& p : *team) {
       if (glance && ball_dist < options_.glance_check_dist &&

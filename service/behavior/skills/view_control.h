@@ -13,7 +13,7 @@
 // within contest_player_dist of it), so a kick there is seen the next
 // cycle. With feel_ball_dist set, a ball that will be within that distance
 // next cycle (inside the server's visible_distance, so it is in every see
-// whatever the neck) need not be in the cone; with ball_glance_count set,
+// whatever the neck) need not be in the cone; with ball_glance_cycles set,
 // neither need a ball seen that recently which nobody else can kick before
 // the next see. With scan_weight set, every
 // 10-degree direction around the player is a target of that weight whose
@@ -67,21 +67,23 @@ struct ViewOptions {
   // The ball need not be in the view cone when its next position is within
   // this of the eye's next position (metres; keep it below the server's
   // visible_distance, 3 m, by the movement noise). 0 = always keep it.
-  double feel_ball_dist = 0.0;
+  // (Session 9, with the glance below: docs/TEAM.md "Session 9".)
+  double feel_ball_dist = 2.5;
   // Weight of each unscanned 10-degree direction (a target scan_dist
   // metres out). 0 = off.
   double scan_weight = 0.0;
   double scan_dist = 10.0;
   // The ball need not be in the cone for one see when it was seen within
-  // this many cycles (its pos_count) and no other player is within
-  // glance_free_dist of its next position (nobody can kick it meanwhile;
-  // helios-base's Neck_TurnToBallOrScan(0)). -1 = off.
-  int ball_glance_count = -1;
+  // the last ball_glance_cycles cycles (its pos_count below this) and no
+  // other player is within glance_free_dist of its next position (nobody
+  // can kick it meanwhile). 1: a ball seen this cycle (helios-base's
+  // Neck_TurnToBallOrScan(0)); 0 = off.
+  int ball_glance_cycles = 1;
   double glance_free_dist = 2.0;
   // ... that check only while the ball is within this of the eye (metres):
   // farther, glance even when somebody may kick it (helios-base's
   // off-ball neck does).
-  double glance_check_dist = 1000.0;
+  double glance_check_dist = 15.0;
 };
 
 class ViewControl {
