@@ -15,13 +15,13 @@
 // next cycle (inside the server's visible_distance, so it is in every see
 // whatever the neck) need not be in the cone; with ball_glance_cycles set,
 // neither need a ball seen that recently which nobody else can kick before
-// the next see. With scan_weight set, every
-// 10-degree direction around the player is a target of that weight whose
-// staleness is the cycles since the cone last covered it, so a player who
-// looks at the ball also scans for opponents nobody has seen (session 9:
-// 64 of 81 dribbles lost as free balls went to an opponent the dribbler's
-// world had no one within 4 m of). Stateful (the last change_view sent and
-// the scan memory); one per player; not thread-safe.
+// the next see. The neck is then free for the stalest players (session 9:
+// 64 of 81 dribbles lost as free balls had gone to an opponent the
+// dribbler's world had nobody within 4 m of). With scan_weight set, every
+// 10-degree direction around the player is also a target of that weight
+// whose staleness is the cycles since the cone last covered it. Stateful
+// (the last change_view sent and the scan memory); one per player; not
+// thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_SKILLS_VIEW_CONTROL_H_
 #define SS2D_SERVICE_BEHAVIOR_SKILLS_VIEW_CONTROL_H_
 
