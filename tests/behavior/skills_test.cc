@@ -32,6 +32,19 @@ class SkillsTest : public ::testing::Test {
  protected:
   // Runs InterceptCmd closed loop from `w` with `models`: whether self
   // controls the ball within `max_cycles`.
+  // The direction the player faces after a fresh ViewControl with
+  // `options` turns the neck in `w`, the body command being `body`.
+  double FaceAfterView(const WorldState& w, const ViewOptions& options,
+                       const BodyCmd& body = TurnCmd{0.0}) const {
+    DecisionContext ctx(w, models_);
+    ViewControl view(options);
+    PlayerCommands cmds;
+    cmds.body = body;
+    view.Apply(ctx, {}, &cmds);
+    EXPECT_TRUE(cmds.turn_neck.has_value());
+    return w.self.body + w.self.neck + cmds.turn_neck.value_or(0.0);
+  }
+
   bool InterceptGetsTheBall(WorldState w, const SkillModels& models, int max_cycles) const {
     for (int c = 0; c <= max_cycles; ++c) {
       DecisionContext ctx(w, models);
@@ -385,35 +398,20 @@ TEST_F(SkillsTest, ViewNeedNotHoldABallAtTheFeet) {
   PlayerState o = Player(false, 9, {10.0, 0.0});
   o.pos_count = 8;
   w.opponents.push_back(o);
-  DecisionContext ctx(w, models_);
-  const auto face_after = [&](const ViewOptions& options, const BodyCmd& body) {
-    ViewControl view(options);
-    PlayerCommands cmds;
-    cmds.body = body;
-    view.Apply(ctx, {}, &cmds);
-    EXPECT_TRUE(cmds.turn_neck.has_value());
-    return w.self.body + w.self.neck + cmds.turn_neck.value_or(0.0);
-  };
   ViewOptions kept;
   kept.feel_ball_dist = 0.0;
   kept.ball_glance_cycles = 0;
-  EXPECT_GT(std::fabs(face_after(kept, TurnCmd{0.0})), 60.0);
+  EXPECT_GT(std::fabs(FaceAfterView(w, kept)), 60.0);
   ViewOptions felt;  // the default
   EXPECT_EQ(felt.feel_ball_dist, 2.5);
-  EXPECT_LT(std::fabs(face_after(felt, TurnCmd{0.0})), 25.0);
+  EXPECT_LT(std::fabs(FaceAfterView(w, felt)), 25.0);
   // After our own kick the ball leaves: keep it in view.
-  EXPECT_GT(std::fabs(face_after(felt, KickCmd{50.0, 180.0})), 60.0);
+  EXPECT_GT(std::fabs(FaceAfterView(w, felt, KickCmd{50.0, 180.0})), 60.0);
   // A ball 4 m away is not felt (and, seen two cycles ago, not one to
   // glance away from either).
   w.ball.pos = Vector2D(-4.0, 0.0);
   w.ball.pos_count = 2;
-  DecisionContext far(w, models_);
-  ViewControl view(felt);
-  PlayerCommands cmds;
-  cmds.body = TurnCmd{0.0};
-  view.Apply(far, {}, &cmds);
-  ASSERT_TRUE(cmds.turn_neck.has_value());
-  EXPECT_GT(std::fabs(w.self.body + w.self.neck + *cmds.turn_neck), 60.0);
+  EXPECT_GT(std::fabs(FaceAfterView(w, felt)), 60.0);
 }
 
 TEST_F(SkillsTest, ViewGlancesAwayFromABallItHasJustSeen) {
@@ -425,26 +423,17 @@ TEST_F(SkillsTest, ViewGlancesAwayFromABallItHasJustSeen) {
   w.opponents.push_back(o);
   ViewOptions options;
   options.ball_glance_cycles = 1;
-  const auto face = [&](const WorldState& world) {
-    DecisionContext ctx(world, models_);
-    ViewControl view(options);
-    PlayerCommands cmds;
-    cmds.body = TurnCmd{0.0};
-    view.Apply(ctx, {}, &cmds);
-    EXPECT_TRUE(cmds.turn_neck.has_value());
-    return world.self.body + world.self.neck + cmds.turn_neck.value_or(0.0);
-  };
-  EXPECT_GT(face(w), 60.0);  // looks at the opponent
+  EXPECT_GT(FaceAfterView(w, options), 60.0);  // looks at the opponent
   // Seen a cycle ago: back to the ball.
   w.ball.pos_count = 1;
-  EXPECT_LT(std::fabs(face(w)), 30.0);
+  EXPECT_LT(std::fabs(FaceAfterView(w, options)), 30.0);
   // Seen now, but a player stands at it (it may be kicked): the ball.
   w.ball.pos_count = 0;
   w.teammates.push_back(Player(true, 8, {10.5, 0.5}));
-  EXPECT_LT(std::fabs(face(w)), 30.0);
+  EXPECT_LT(std::fabs(FaceAfterView(w, options)), 30.0);
   // ... unless the ball is beyond glance_check_dist.
   options.glance_check_dist = 8.0;
-  EXPECT_GT(face(w), 60.0);
+  EXPECT_GT(FaceAfterView(w, options), 60.0);
 }
 
 TEST_F(SkillsTest, ViewScansDirectionsItHasNotLookedAt) {
