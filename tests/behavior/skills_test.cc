@@ -32,17 +32,23 @@ class SkillsTest : public ::testing::Test {
  protected:
   // Runs InterceptCmd closed loop from `w` with `models`: whether self
   // controls the ball within `max_cycles`.
-  // The direction the player faces after a fresh ViewControl with
-  // `options` turns the neck in `w`, the body command being `body`.
-  double FaceAfterView(const WorldState& w, const ViewOptions& options,
-                       const BodyCmd& body = TurnCmd{0.0}) const {
+  // The neck turn `view` sends in `w`, the body command being `body`.
+  double NeckTurn(ViewControl& view, const WorldState& w,
+                  const BodyCmd& body = TurnCmd{0.0}) const {
     DecisionContext ctx(w, models_);
-    ViewControl view(options);
     PlayerCommands cmds;
     cmds.body = body;
     view.Apply(ctx, {}, &cmds);
     EXPECT_TRUE(cmds.turn_neck.has_value());
-    return w.self.body + w.self.neck + cmds.turn_neck.value_or(0.0);
+    return cmds.turn_neck.value_or(0.0);
+  }
+
+  // The direction the player faces after a fresh ViewControl with
+  // `options` turns the neck in `w`.
+  double FaceAfterView(const WorldState& w, const ViewOptions& options,
+                       const BodyCmd& body = TurnCmd{0.0}) const {
+    ViewControl view(options);
+    return w.self.body + w.self.neck + NeckTurn(view, w, body);
   }
 
   bool InterceptGetsTheBall(WorldState w, const SkillModels& models, int max_cycles) const {
@@ -447,12 +453,7 @@ TEST_F(SkillsTest, ViewScansDirectionsItHasNotLookedAt) {
   ViewControl view(options);
   double min_face = 180.0, max_face = -180.0;
   for (int i = 0; i < 8; ++i) {
-    DecisionContext ctx(w, models_);
-    PlayerCommands cmds;
-    cmds.body = TurnCmd{0.0};
-    view.Apply(ctx, {}, &cmds);
-    ASSERT_TRUE(cmds.turn_neck.has_value());
-    w.self.neck += *cmds.turn_neck;
+    w.self.neck += NeckTurn(view, w);
     min_face = std::min(min_face, w.self.neck);
     max_face = std::max(max_face, w.self.neck);
     EXPECT_EQ(view.ScanStaleness(w.self.body + w.self.neck, w.cycle), 0);
@@ -468,12 +469,7 @@ TEST_F(SkillsTest, ViewScansDirectionsItHasNotLookedAt) {
   ViewControl still(off);
   w.self.neck = 0.0;
   for (int i = 0; i < 4; ++i) {
-    DecisionContext ctx(w, models_);
-    PlayerCommands cmds;
-    cmds.body = TurnCmd{0.0};
-    still.Apply(ctx, {}, &cmds);
-    ASSERT_TRUE(cmds.turn_neck.has_value());
-    EXPECT_NEAR(*cmds.turn_neck, 0.0, 1e-9);
+    EXPECT_NEAR(NeckTurn(still, w), 0.0, 1e-9);
     w.cycle += 1;
   }
 }
