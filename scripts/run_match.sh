@@ -18,6 +18,8 @@
 #   BRAIN_ARGS="..."                        extra ss2d-brain flags
 #   WORLD_TRACE=1                           the brain writes its world-model and decision
 #                                           trace to OUT/trace (one .jsonl per player)
+#   RECORD=1                                the brain records every session to OUT/rec
+#                                           (--record_dir; ss2d-replay re-runs them)
 #   KILL_BRAIN_AT=1000 RESTART_AFTER=5      kill the brain at that cycle, restart it after N s
 #   SERVER_ARGS="..."                       extra server::... settings
 #   OURS="/path/to/other/start.sh"          play our side with that start script instead
@@ -70,6 +72,10 @@ BRAIN_PORT=${BRAIN_PORT:-$((PORT + 4000))}
 if [[ -n "${WORLD_TRACE:-}" ]]; then
   mkdir -p "$OUT/trace"
   BRAIN_ARGS="${BRAIN_ARGS:-} --world_trace $OUT/trace"
+fi
+if [[ -n "${RECORD:-}" ]]; then
+  mkdir -p "$OUT/rec"
+  BRAIN_ARGS="${BRAIN_ARGS:-} --record_dir $OUT/rec"
 fi
 start_brain() {
   # shellcheck disable=SC2086

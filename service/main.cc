@@ -37,6 +37,9 @@ ABSL_FLAG(absl::Duration, max_decision_time, absl::Milliseconds(100),
 ABSL_FLAG(std::string, world_trace, "",
           "if set, an existing directory: each session writes <team>_<unum>.jsonl there, one "
           "world-model estimate per decision in server global coordinates");
+ABSL_FLAG(int, player_sustain_vel_cycles, ss2d::PlayerTracker::Options{}.sustain_vel_cycles,
+          "perception: cycles an unseen player is taken to dash on at its last seen velocity "
+          "(PlayerTracker::Options::sustain_vel_cycles; 0 = its velocity decays at once)");
 ABSL_FLAG(std::string, record_dir, "",
           "if set, an existing directory: each session records its Hello, every request (with "
           "its arrival time) and every decision to one .ss2drec file there; replay them with "
@@ -118,10 +121,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ss2d-brain: --decide_on_truth: %s\n", truth.status().ToString().c_str());
     return 1;
   }
+  ss2d::PerceptionWorldModel::Options perception;
+  perception.decide_on_truth = *truth;
+  perception.players.sustain_vel_cycles = absl::GetFlag(FLAGS_player_sustain_vel_cycles);
+  if (perception.players.sustain_vel_cycles < 0) {
+    std::fprintf(stderr, "ss2d-brain: --player_sustain_vel_cycles must be >= 0\n");
+    return 1;
+  }
+  factories.world_model = ss2d::serving::WorldModelFactoryWith(perception);
   if (truth->any()) {
-    ss2d::PerceptionWorldModel::Options perception;
-    perception.decide_on_truth = *truth;
-    factories.world_model = ss2d::serving::WorldModelFactoryWith(perception);
     std::fprintf(stderr, "ss2d-brain: ablation: perception sessions decide on the true %s\n",
                  truth->ToString().c_str());
   }

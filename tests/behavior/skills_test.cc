@@ -524,6 +524,51 @@ TEST_F(SkillsTest, SayTellsTheKickedBall) {
   EXPECT_FALSE(DecideSay(far, std::nullopt).has_value());
 }
 
+TEST_F(SkillsTest, SayTellsSeenOpponentsOnTheirCycles) {
+  SayOptions options;
+  options.opponent_interval = 2;
+  // Self 10 m from the ball, the nearest of us: on odd cycles the ball.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {10.0, 0.0});
+  w.cycle = 101;
+  w.opponents.push_back(Player(false, 9, {-20.0, 0.0}));
+  w.opponents.push_back(Player(false, 4, {5.0, 5.0}));
+  w.opponents.push_back(Player(false, 0, {-30.0, 0.0}));  // no number
+  w.opponents.push_back(Player(false, 6, {-40.0, 0.0}));
+  w.opponents.back().pos_count = 3;                        // not seen now
+  w.opponents.push_back(Player(false, 2, {-35.0, 20.0}));  // 40 m away
+  {
+    DecisionContext ctx(w, models_);
+    auto ball = DecodeSay(*DecideSay(ctx, std::nullopt, options));
+    ASSERT_TRUE(ball.ok());
+    EXPECT_EQ(ball->kind, SayMessage::Kind::kBall);
+  }
+  // Even cycle: the numbered opponents seen now within 30 m, nearest to
+  // our goal first.
+  w.cycle = 102;
+  {
+    DecisionContext ctx(w, models_);
+    auto said = DecideSay(ctx, std::nullopt, options);
+    ASSERT_TRUE(said.has_value());
+    auto msg = DecodeSay(*said);
+    ASSERT_TRUE(msg.ok());
+    ASSERT_EQ(msg->kind, SayMessage::Kind::kOpponents);
+    ASSERT_EQ(msg->num_opponents, 2);
+    EXPECT_EQ(msg->opponents[0].unum, 9);
+    EXPECT_EQ(msg->opponents[1].unum, 4);
+    // Off by default: the ball.
+    EXPECT_EQ(DecodeSay(*DecideSay(ctx, std::nullopt))->kind, SayMessage::Kind::kBall);
+    // A kick is always said.
+    EXPECT_EQ(DecodeSay(*DecideSay(ctx, KickReport{{1.0, 0.0}, 8, {5.0, 0.0}}, options))->kind,
+              SayMessage::Kind::kPass);
+  }
+  // A teammate at the ball (a pass may come): quiet.
+  w.teammates.push_back(Player(true, 8, {10.5, 0.0}));
+  {
+    DecisionContext ctx(w, models_);
+    EXPECT_FALSE(DecideSay(ctx, std::nullopt, options).has_value());
+  }
+}
+
 TEST_F(SkillsTest, FocusGoesToTheNextBallWithinTheLimits) {
   // Ball 20 m ahead, 5 m to the left, rolling +x; self still, facing 0,
   // neck 10, focus 3 m / -5 deg now; the neck turns by -10 this cycle.

@@ -96,6 +96,44 @@ TEST(SayCodecTest, ExtremesAndClamping) {
   EXPECT_DOUBLE_EQ(d->sender_dist, 63.5);
 }
 
+TEST(SayCodecTest, OpponentsRoundTripWithinHalfAStep) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(-57.5, 57.5), uy(-39, 39);
+  std::uniform_int_distribution<int> un(1, 11), count(0, kSayMaxOpponents);
+  for (int i = 0; i < 20000; ++i) {
+    SayMessage m;
+    m.kind = SayMessage::Kind::kOpponents;
+    m.num_opponents = count(rng);
+    for (int k = 0; k < m.num_opponents; ++k) {
+      m.opponents[static_cast<size_t>(k)] = {un(rng), {ux(rng), uy(rng)}};
+    }
+    const std::string s = EncodeSay(m);
+    ASSERT_TRUE(IsValidSayText(s)) << s;
+    ASSERT_EQ(s.size(), 10u);
+    absl::StatusOr<SayMessage> d = DecodeSay(s);
+    ASSERT_TRUE(d.ok()) << s;
+    ASSERT_EQ(d->kind, SayMessage::Kind::kOpponents);
+    ASSERT_EQ(d->num_opponents, m.num_opponents);
+    for (int k = 0; k < m.num_opponents; ++k) {
+      const SaidPlayer& a = m.opponents[static_cast<size_t>(k)];
+      const SaidPlayer& b = d->opponents[static_cast<size_t>(k)];
+      EXPECT_EQ(b.unum, a.unum);
+      EXPECT_LE(std::fabs(b.pos.x - a.pos.x), kSayOpponentPosStep / 2 + 1e-9);
+      EXPECT_LE(std::fabs(b.pos.y - a.pos.y), kSayOpponentPosStep / 2 + 1e-9);
+    }
+  }
+  // Numbers outside 1..11 are not sent; a value past the last slot is refused.
+  SayMessage bad;
+  bad.kind = SayMessage::Kind::kOpponents;
+  bad.num_opponents = 2;
+  bad.opponents[0] = {0, {1.0, 1.0}};
+  bad.opponents[1] = {12, {2.0, 2.0}};
+  absl::StatusOr<SayMessage> none = DecodeSay(EncodeSay(bad));
+  ASSERT_TRUE(none.ok());
+  EXPECT_EQ(none->num_opponents, 0);
+  EXPECT_FALSE(DecodeSay("o_________").ok());
+}
+
 TEST(SayCodecTest, RejectsForeignMessages) {
   EXPECT_FALSE(DecodeSay("").ok());
   EXPECT_FALSE(DecodeSay("hello").ok());

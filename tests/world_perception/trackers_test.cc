@@ -269,6 +269,70 @@ TEST_F(PlayerTrackerTest, LookedAtAndNotThereIsDropped) {
   EXPECT_TRUE(tracker_.opponents().empty());
 }
 
+TEST_F(PlayerTrackerTest, UnseenRunnerDashesOnForTheSustainCycles) {
+  // An opponent running along +x at 1 m a step: the see reports the decayed
+  // velocity, 1.0 * player_decay.
+  const double step = 1.0;
+  brain::v1::See s1;
+  synth_.AddPlayer(me_, {{10, 0}, {step * sp_.player_decay, 0}}, "Them", 5, true, 0, &s1);
+  PlayerTracker::Options options;
+  options.sustain_vel_cycles = 3;
+  PlayerTracker sustained(options);
+  options.sustain_vel_cycles = 0;
+  PlayerTracker decaying(options);
+  for (PlayerTracker* t : {&sustained, &decaying}) {
+    t->Reset("Us", 4);
+    t->OnSee(s1, me_.pos, 0.0, {}, 120.0, sp_);
+    ASSERT_EQ(t->opponents().size(), 1u);
+    for (int i = 0; i < 3; ++i) t->Predict(sp_, true);
+  }
+  // Three steps of a dasher: 13 m; the decaying track stops short of 11 m.
+  EXPECT_NEAR(sustained.opponents()[0].pos.x, 10.0 + 3 * step, 0.3);
+  EXPECT_LT(decaying.opponents()[0].pos.x, 11.0);
+  // After the sustain cycles the velocity decays: less than one more step
+  // in all.
+  for (int i = 0; i < 20; ++i) sustained.Predict(sp_, true);
+  EXPECT_GT(sustained.opponents()[0].pos.x, 13.0);
+  EXPECT_LT(sustained.opponents()[0].pos.x, 10.0 + 3 * step + 0.8);
+  // A stopped clock (not moving) freezes it.
+  const double x = sustained.opponents()[0].pos.x;
+  sustained.Predict(sp_, false);
+  EXPECT_DOUBLE_EQ(sustained.opponents()[0].pos.x, x);
+}
+
+TEST_F(PlayerTrackerTest, HeardOpponentsUpdateOnlyStalerTracks) {
+  brain::v1::See s1;
+  synth_.AddPlayer(me_, {{10, 0}, {}}, "Them", 5, true, 0, &s1);
+  synth_.AddPlayer(me_, {{20, 5}, {}}, "Them", 0, false, 0, &s1);  // anonymous
+  tracker_.OnSee(s1, me_.pos, 0.0, {}, 120.0, sp_);
+  ASSERT_EQ(tracker_.opponents().size(), 2u);
+  // Seen this cycle: a one-cycle-old report does not move #5.
+  tracker_.OnHeardOpponent(5, {11.0, 1.0}, 1);
+  const PlayerState* seen = Find(tracker_.opponents(), 5);
+  ASSERT_NE(seen, nullptr);
+  EXPECT_LT(seen->pos.Dist({10, 0}), 0.6);
+  for (int i = 0; i < 4; ++i) tracker_.Predict(sp_, true);
+  // Four cycles unseen: the report wins.
+  tracker_.OnHeardOpponent(5, {12.0, 1.0}, 1);
+  const PlayerState* five = Find(tracker_.opponents(), 5);
+  ASSERT_NE(five, nullptr);
+  EXPECT_NEAR(five->pos.x, 12.0, 1e-9);
+  EXPECT_EQ(five->pos_count, 1);
+  // A number we have no track of adopts the nearby anonymous track...
+  tracker_.OnHeardOpponent(8, {21.0, 5.0}, 1);
+  ASSERT_EQ(tracker_.opponents().size(), 2u);
+  EXPECT_NE(Find(tracker_.opponents(), 8), nullptr);
+  EXPECT_EQ(Find(tracker_.opponents(), 0), nullptr);
+  // ... or starts one; bad numbers are ignored.
+  tracker_.OnHeardOpponent(9, {-30.0, 10.0}, 1);
+  tracker_.OnHeardOpponent(12, {0.0, 0.0}, 1);
+  ASSERT_EQ(tracker_.opponents().size(), 3u);
+  const PlayerState* nine = Find(tracker_.opponents(), 9);
+  ASSERT_NE(nine, nullptr);
+  EXPECT_FALSE(nine->ours);
+  EXPECT_EQ(nine->pos_count, 1);
+}
+
 // --- the whole model ------------------------------------------------------
 
 brain::v1::Hello MakeHello(brain::v1::Side side, int unum) {

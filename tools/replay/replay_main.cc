@@ -35,6 +35,8 @@ ABSL_FLAG(std::string, trace, "",
 ABSL_FLAG(std::string, world_trace, "",
           "write each replayed session's world-model trace (as ss2d-brain --world_trace) into "
           "this directory (created if missing), for ss2d-world-accuracy against the match's .rcg");
+ABSL_FLAG(int, player_sustain_vel_cycles, ss2d::PlayerTracker::Options{}.sustain_vel_cycles,
+          "perception: PlayerTracker::Options::sustain_vel_cycles (as ss2d-brain's flag)");
 ABSL_FLAG(bool, expect_identical, false, "exit 3 unless every decision equals the recorded one");
 ABSL_FLAG(bool, allow_truncated, false,
           "replay the complete entries of a recording cut mid-entry instead of refusing it");
@@ -143,6 +145,11 @@ int main(int argc, char** argv) {
   ss2d::replay::ReplayOptions options;
   options.strategy = absl::GetFlag(FLAGS_strategy);
   options.world_trace_dir = absl::GetFlag(FLAGS_world_trace);
+  options.perception.players.sustain_vel_cycles = absl::GetFlag(FLAGS_player_sustain_vel_cycles);
+  if (options.perception.players.sustain_vel_cycles < 0) {
+    std::fprintf(stderr, "ss2d-replay: --player_sustain_vel_cycles must be >= 0\n");
+    return 2;
+  }
   if (!options.world_trace_dir.empty()) {
     std::error_code error;
     std::filesystem::create_directories(options.world_trace_dir, error);

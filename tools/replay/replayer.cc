@@ -42,6 +42,7 @@ absl::StatusOr<SessionReplay> Replay(const serving::Recording& recording,
   }
   serving::SessionFactories factories = serving::DefaultSessionFactories();
   factories.world_trace_dir = options.world_trace_dir;
+  factories.world_model = serving::WorldModelFactoryWith(options.perception);
   if (!options.strategy.empty()) {
     if (MakeStrategy(options.strategy) == nullptr) {
       std::string known;

@@ -22,6 +22,7 @@
 #include "absl/status/statusor.h"
 #include "service/serving/decision_trace.h"
 #include "service/serving/recording_reader.h"
+#include "service/world/perception/perception_world_model.h"
 
 namespace ss2d::replay {
 
@@ -35,6 +36,9 @@ struct ReplayOptions {
   // ss2d-world-accuracy. The sensor inputs and the commands the proxy sent
   // are recorded, so the trace does not depend on the replayed decisions.
   std::string world_trace_dir;
+  // The perception world model's options (e.g. a tracker change to score
+  // offline); the defaults are the brain's.
+  PerceptionWorldModel::Options perception;
 };
 
 // One replayed decision.

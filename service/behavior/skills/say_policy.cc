@@ -1,8 +1,50 @@
 #include "service/behavior/skills/say_policy.h"
 
+#include <algorithm>
+#include <array>
+#include <cstddef>
+
 #include "service/world/perception/say_codec.h"
 
 namespace ss2d {
+
+namespace {
+
+std::optional<std::string> SayOpponents(const WorldState& w, const ServerParam& sp,
+                                        double self_ball_dist, const SayOptions& options) {
+  if (self_ball_dist < options.opponent_quiet_ball_dist) return std::nullopt;
+  for (const PlayerState& t : w.teammates) {
+    if (t.pos_count <= 2 && t.pos.Dist(w.ball.pos) < options.opponent_quiet_ball_dist) {
+      return std::nullopt;
+    }
+  }
+  // Seen this cycle, numbered, near self; the nearest to our goal first.
+  const Vector2D our_goal(-sp.pitch_length * 0.5, 0.0);
+  std::array<const PlayerState*, 11> seen{};
+  size_t n = 0;
+  for (const PlayerState& o : w.opponents) {
+    if (n == seen.size()) break;
+    if (o.pos_count == 0 && o.unum >= 1 && o.unum <= 11 &&
+        o.pos.Dist(w.self.pos) <= options.opponent_max_dist) {
+      seen[n++] = &o;
+    }
+  }
+  if (n == 0) return std::nullopt;
+  std::sort(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(n),
+            [&](const PlayerState* a, const PlayerState* b) {
+              return a->pos.Dist(our_goal) < b->pos.Dist(our_goal);
+            });
+  SayMessage msg;
+  msg.kind = SayMessage::Kind::kOpponents;
+  msg.num_opponents = static_cast<int>(std::min<size_t>(n, kSayMaxOpponents));
+  for (int i = 0; i < msg.num_opponents; ++i) {
+    msg.opponents[static_cast<size_t>(i)] = {seen[static_cast<size_t>(i)]->unum,
+                                             seen[static_cast<size_t>(i)]->pos};
+  }
+  return EncodeSay(msg);
+}
+
+}  // namespace
 
 std::optional<std::string> DecideSay(const DecisionContext& ctx,
                                      const std::optional<KickReport>& kick,
@@ -20,8 +62,11 @@ std::optional<std::string> DecideSay(const DecisionContext& ctx,
     }
     return EncodeSay(msg);
   }
-  if (w.ball.pos_count > 0) return std::nullopt;
   const double mine = w.self.pos.Dist(w.ball.pos);
+  if (options.opponent_interval > 0 && w.cycle % options.opponent_interval == 0) {
+    return SayOpponents(w, ctx.sp(), mine, options);
+  }
+  if (w.ball.pos_count > 0) return std::nullopt;
   if (mine > options.max_ball_dist) return std::nullopt;
   if (options.interval > 1 && w.cycle % options.interval != 0) return std::nullopt;
   for (const PlayerState& t : w.teammates) {

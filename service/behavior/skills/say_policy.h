@@ -4,7 +4,9 @@
 // (a pass message with receiver and target for passes); otherwise, when it
 // sees the ball well (seen this cycle, within max_ball_dist) and no
 // teammate it knows is nearer the ball, it says the ball state and its own
-// distance to the ball (how good the estimate is). Listeners
+// distance to the ball (how good the estimate is); on opponent-report
+// cycles (SayOptions::opponent_interval) it says opponents it sees instead.
+// Listeners
 // (PerceptionWorldModel) advance a heard state by one step and intersect
 // it with their own see (BallTracker::OnHeard). Messages come
 // from the perception say codec (EncodeSay). Pure function; thread-safe.
@@ -25,6 +27,16 @@ struct SayOptions {
   // Every n-th cycle at most when not kicking (each listener hears one
   // teammate message per cycle, hear_max = 1).
   int interval = 1;
+  // Opponent reports: on the cycles that are a multiple of this, a player
+  // who is not kicking says (instead of the ball) up to three opponents it
+  // saw this cycle with their numbers, within opponent_max_dist of self,
+  // the nearest to our goal first -- unless the ball is within
+  // opponent_quiet_ball_dist of a player of ours (a kick, and its pass
+  // message, may come). 0 = off. Every listener hears one of the cycle's
+  // messages, chosen at random by the server.
+  int opponent_interval = 0;
+  double opponent_max_dist = 30.0;
+  double opponent_quiet_ball_dist = 2.0;
 };
 
 // What self did with the ball this cycle, if anything.

@@ -13,7 +13,8 @@
 //               players are updated relative to that pose.
 //   hear        referee: play mode (ParsePlayMode) and score (goal_l_N /
 //               goal_r_N); teammate: our SayCodec ball info (lower
-//               confidence, taken only when fresher than ours).
+//               confidence, taken only when fresher than ours) and the
+//               opponents a teammate saw (PlayerTracker::OnHeardOpponent).
 //   fullstate   NOT used for the estimate; kept as ground_truth() (via a
 //               FullStateWorldModel) so it can be logged beside it, and
 //               for the research ablation Options::decide_on_truth
@@ -59,6 +60,9 @@ class PerceptionWorldModel : public WorldModel {
     // Take the opponents' types (by unum) from our online coach's
     // messages (opponent_types_message.h); otherwise they play type 0.
     bool use_coach_opponent_types = true;
+    // Take opponents our teammates say they saw (say codec 'o' messages,
+    // PlayerTracker::OnHeardOpponent).
+    bool use_heard_opponents = true;
   };
 
   PerceptionWorldModel() : PerceptionWorldModel(Options{}) {}

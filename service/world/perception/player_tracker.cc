@@ -32,11 +32,16 @@ void PlayerTracker::Reset(std::string_view our_team, int our_unum) {
 void PlayerTracker::Predict(const ServerParam& sp, bool moving) {
   for (auto& team : tracks_) {
     for (PlayerState& p : team) {
-      if (moving) {
+      if (!moving) {
+        p.vel = Vector2D();
+      } else if (p.vel_count < options_.sustain_vel_cycles && sp.player_decay > 0.0) {
+        // A player dashing on at a steady speed: the seen velocity is the
+        // decayed one, vel = (vel + accel) * decay, so each step moves
+        // vel / decay and the velocity stays.
+        p.pos += p.vel / sp.player_decay;
+      } else {
         p.pos += p.vel;
         p.vel *= sp.player_decay;
-      } else {
-        p.vel = Vector2D();
       }
       if (p.pos_count < 1000) ++p.pos_count;
       if (p.vel_count < 1000) ++p.vel_count;
@@ -87,6 +92,31 @@ void PlayerTracker::Apply(PlayerState& track, const brain::v1::SeenPlayer& p, co
   }
   track.tackling = p.tackling();
   track.kicking = p.kicking();
+}
+
+void PlayerTracker::OnHeardOpponent(int unum, const Vector2D& pos, int age) {
+  if (unum < 1 || unum > 11) return;
+  std::vector<PlayerState>& tracks = tracks_[1];
+  matched_[1].assign(tracks.size(), 0);
+  int idx = -1;
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    if (tracks[i].unum == unum) idx = static_cast<int>(i);
+  }
+  if (idx < 0) idx = Nearest(1, pos, 0.0, /*only_anonymous=*/true);
+  if (idx < 0) {
+    if (tracks.size() >= 11) return;
+    tracks.emplace_back();
+    idx = static_cast<int>(tracks.size()) - 1;
+  } else if (tracks[static_cast<size_t>(idx)].pos_count <= age) {
+    return;  // what we have is as fresh
+  }
+  PlayerState& t = tracks[static_cast<size_t>(idx)];
+  t.ours = false;
+  t.unum = unum;
+  t.pos = pos;
+  t.pos_count = age;
+  t.vel = Vector2D();
+  t.vel_count = 1000;
 }
 
 void PlayerTracker::OnSee(const brain::v1::See& see, const Vector2D& self_pos, double face,

@@ -12,7 +12,8 @@
 //     else starts an anonymous track (unum 0).
 //  3. An observation without a team updates the nearest track of either
 //     team within the gate, else is ignored (v18 always names the team).
-// Tracks are predicted with the player decay each step, and dropped when
+// Tracks are predicted each step (a seen velocity is kept for
+// sustain_vel_cycles, then decays with player_decay), and dropped when
 // stale (pos_count over max_count_*) or when the see covered their predicted
 // position (inside the view cone with a margin for their uncertainty, or
 // within visible_distance) and nobody matched them. A team keeps at most 11
@@ -52,6 +53,15 @@ class PlayerTracker {
     double view_margin_deg = 4.0;
     // Only tracks predicted nearer than this are dropped by the cone test.
     double cone_drop_max_dist = 60.0;
+    // An unseen player is taken to dash on at the velocity last seen (the
+    // see's dist/dir change) for this many cycles after it was seen: the
+    // velocity stays and each step moves vel / player_decay (the seen
+    // velocity is the decayed one). After that it decays with
+    // player_decay. 0: decays from the first cycle. (Session 10, replays
+    // of 6 matches: opponents within 5 m of our ball holder with no
+    // estimate within 3 m 23 % -> 12-19 %; 10 matches against helios-base
+    // 3.80 conceded a match against 5.10: docs/TEAM.md "Session 10".)
+    int sustain_vel_cycles = 10;
   };
 
   PlayerTracker() : PlayerTracker(Options{}) {}
@@ -67,6 +77,14 @@ class PlayerTracker {
   // cone width in degrees (60 / 120 / 180).
   void OnSee(const brain::v1::See& see, const Vector2D& self_pos, double face,
              const Vector2D& self_vel, double view_angle, const ServerParam& sp);
+
+  // A teammate's say: opponent `unum` was at `pos` (our frame) `age` cycles
+  // ago (1: seen at the sender's last decision). Updates that opponent's
+  // track when the report is fresher than it (adopting the nearest
+  // anonymous track within the gate when none has the number), or starts
+  // one while the team has fewer than 11 tracks; its velocity is then
+  // unknown (zero, vel_count stale).
+  void OnHeardOpponent(int unum, const Vector2D& pos, int age);
 
   const std::vector<PlayerState>& teammates() const { return tracks_[0]; }
   const std::vector<PlayerState>& opponents() const { return tracks_[1]; }

@@ -73,6 +73,9 @@ bool ParseDigits(std::string_view s, uint64_t* value) {
 
 constexpr int kBallDigits = 8;
 constexpr int kPassDigits = 9;
+constexpr int kOpponentDigits = 9;
+// Uniform numbers 1..11, 0 for an empty slot.
+constexpr uint64_t kUnumLevels = 12;
 
 }  // namespace
 
@@ -92,6 +95,19 @@ std::string EncodeSay(const SayMessage& msg) {
     p.Push(level, kSenderDistLevels);
     out.push_back('b');
     AppendDigits(p.value, kBallDigits, &out);
+  } else if (msg.kind == SayMessage::Kind::kOpponents) {
+    const int n = std::clamp(msg.num_opponents, 0, kSayMaxOpponents);
+    for (int i = 0; i < kSayMaxOpponents; ++i) {
+      const SaidPlayer& o = msg.opponents[static_cast<size_t>(i)];
+      const bool used = i < n && o.unum >= 1 && o.unum <= 11;
+      p.Push(used ? static_cast<uint64_t>(o.unum) : 0, kUnumLevels);
+      p.Push(used ? Quant(o.pos.x, kMaxX, kSayOpponentPosStep) : 0,
+             Levels(kMaxX, kSayOpponentPosStep));
+      p.Push(used ? Quant(o.pos.y, kMaxY, kSayOpponentPosStep) : 0,
+             Levels(kMaxY, kSayOpponentPosStep));
+    }
+    out.push_back('o');
+    AppendDigits(p.value, kOpponentDigits, &out);
   } else {
     p.Push(Quant(msg.ball_pos.x, kMaxX, kSayPassBallPosStep), Levels(kMaxX, kSayPassBallPosStep));
     p.Push(Quant(msg.ball_pos.y, kMaxY, kSayPassBallPosStep), Levels(kMaxY, kSayPassBallPosStep));
@@ -145,6 +161,24 @@ absl::StatusOr<SayMessage> DecodeSay(std::string_view text) {
     const uint64_t xq = u.value;
     if (xq >= Levels(kMaxX, kSayPassBallPosStep)) return absl::InvalidArgumentError("say: range");
     m.ball_pos.x = Dequant(xq, kMaxX, kSayPassBallPosStep);
+    return m;
+  }
+  if (text[0] == 'o' && text.size() == 1 + kOpponentDigits) {
+    if (!ParseDigits(text.substr(1), &u.value)) {
+      return absl::InvalidArgumentError("say: bad digit");
+    }
+    m.kind = SayMessage::Kind::kOpponents;
+    std::array<SaidPlayer, kSayMaxOpponents> slots{};
+    for (int i = kSayMaxOpponents - 1; i >= 0; --i) {
+      SaidPlayer& o = slots[static_cast<size_t>(i)];
+      o.pos.y = Dequant(u.Pop(Levels(kMaxY, kSayOpponentPosStep)), kMaxY, kSayOpponentPosStep);
+      o.pos.x = Dequant(u.Pop(Levels(kMaxX, kSayOpponentPosStep)), kMaxX, kSayOpponentPosStep);
+      o.unum = static_cast<int>(u.Pop(kUnumLevels));
+    }
+    if (u.value != 0) return absl::InvalidArgumentError("say: range");
+    for (const SaidPlayer& o : slots) {
+      if (o.unum != 0) m.opponents[static_cast<size_t>(m.num_opponents++)] = o;
+    }
     return m;
   }
   return absl::InvalidArgumentError("say: not one of our messages");

@@ -11,6 +11,9 @@
 //                   is).
 //   'p' + 9 digits (10 chars): ball position (0.2 m), velocity (0.02), a pass
 //                   receiver (unum 1..11) and target point (1 m steps).
+//   'o' + 9 digits (10 chars): up to three opponents the sender saw this
+//                   cycle: uniform number (1..11) and position (0.6 m
+//                   steps), an empty slot coded as number 0.
 // Values are in OUR frame (sender and listeners share it). Out-of-range
 // values are clamped. Maximum errors: half a step (see kBallPosStep, ...).
 //
@@ -18,6 +21,7 @@
 #ifndef SS2D_SERVICE_WORLD_PERCEPTION_SAY_CODEC_H_
 #define SS2D_SERVICE_WORLD_PERCEPTION_SAY_CODEC_H_
 
+#include <array>
 #include <string>
 #include <string_view>
 
@@ -32,9 +36,16 @@ inline constexpr double kSayPassBallPosStep = 0.2;
 inline constexpr double kSayPassBallVelStep = 0.02;
 inline constexpr double kSayPassTargetStep = 1.0;
 inline constexpr double kSaySenderDistStep = 0.5;
+inline constexpr double kSayOpponentPosStep = 0.6;
+inline constexpr int kSayMaxOpponents = 3;
+
+struct SaidPlayer {
+  int unum = 0;  // 1..11
+  Vector2D pos;
+};
 
 struct SayMessage {
-  enum class Kind { kBall, kPass };
+  enum class Kind { kBall, kPass, kOpponents };
   Kind kind = Kind::kBall;
   Vector2D ball_pos;
   Vector2D ball_vel;
@@ -49,9 +60,13 @@ struct SayMessage {
   // kPass only.
   int receiver = 0;
   Vector2D target;
+  // kOpponents only (the ball members are unused): the first
+  // num_opponents entries; more than kSayMaxOpponents are not sent.
+  std::array<SaidPlayer, kSayMaxOpponents> opponents{};
+  int num_opponents = 0;
 };
 
-// Encodes `msg` (kBall or kPass); the result is at most 10 characters.
+// Encodes `msg`; the result is at most 10 characters.
 std::string EncodeSay(const SayMessage& msg);
 
 // Decodes a message produced by EncodeSay. Quotes around it are accepted.
