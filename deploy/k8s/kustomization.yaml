@@ -36,7 +36,7 @@ configMapGenerator:
       - strategies/rules_clear2.textproto
       - strategies/rules_ball_in_view.textproto
       - strategies/rules_scan.textproto
-      - strategies/rules_say_opponents.textproto
+      - strategies/rules_say_ball_only.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain

@@ -555,8 +555,10 @@ TEST_F(SkillsTest, SayTellsSeenOpponentsOnTheirCycles) {
     ASSERT_EQ(msg->num_opponents, 2);
     EXPECT_EQ(msg->opponents[0].unum, 9);
     EXPECT_EQ(msg->opponents[1].unum, 4);
-    // Off by default: the ball.
-    EXPECT_EQ(DecodeSay(*DecideSay(ctx, std::nullopt))->kind, SayMessage::Kind::kBall);
+    // Off (opponent_interval 0): the ball.
+    SayOptions off = options;
+    off.opponent_interval = 0;
+    EXPECT_EQ(DecodeSay(*DecideSay(ctx, std::nullopt, off))->kind, SayMessage::Kind::kBall);
     // A kick is always said.
     EXPECT_EQ(DecodeSay(*DecideSay(ctx, KickReport{{1.0, 0.0}, 8, {5.0, 0.0}}, options))->kind,
               SayMessage::Kind::kPass);

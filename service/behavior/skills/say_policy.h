@@ -33,8 +33,11 @@ struct SayOptions {
   // the nearest to our goal first -- unless the ball is within
   // opponent_quiet_ball_dist of a player of ours (a kick, and its pass
   // message, may come). 0 = off. Every listener hears one of the cycle's
-  // messages, chosen at random by the server.
-  int opponent_interval = 0;
+  // messages, chosen at random by the server. (Session 10, 10 matches each
+  // against helios-base: our defenders' opponents within 15 m with no
+  // estimate within 5 m 23 % -> 9 %, 3.70 conceded a match against 5.40:
+  // docs/TEAM.md "Session 10".)
+  int opponent_interval = 2;
   double opponent_max_dist = 30.0;
   double opponent_quiet_ball_dist = 2.0;
 };
