@@ -219,11 +219,9 @@ void PerceptionWorldModel::OnHear(const brain::v1::Hear& hear) {
     absl::StatusOr<SayMessage> m = DecodeSay(hear.teammate().message());
     // Said at the previous cycle's decision, heard now: one step old.
     if (m.ok() && m->kind == SayMessage::Kind::kOpponents) {
-      if (options_.use_heard_opponents) {
-        for (int i = 0; i < m->num_opponents; ++i) {
-          const SaidPlayer& o = m->opponents[static_cast<size_t>(i)];
-          players_.OnHeardOpponent(o.unum, o.pos, 1);
-        }
+      for (int i = 0; i < m->num_opponents; ++i) {
+        const SaidPlayer& o = m->opponents[static_cast<size_t>(i)];
+        players_.OnHeardOpponent(o.unum, o.pos, 1);
       }
     } else if (m.ok()) {
       ball_.OnHeard(m->ball_pos, m->ball_vel, 1, params_.server, m->sender_dist, m->kick);

@@ -60,9 +60,6 @@ class PerceptionWorldModel : public WorldModel {
     // Take the opponents' types (by unum) from our online coach's
     // messages (opponent_types_message.h); otherwise they play type 0.
     bool use_coach_opponent_types = true;
-    // Take opponents our teammates say they saw (say codec 'o' messages,
-    // PlayerTracker::OnHeardOpponent).
-    bool use_heard_opponents = true;
   };
 
   PerceptionWorldModel() : PerceptionWorldModel(Options{}) {}

@@ -97,7 +97,7 @@ void PlayerTracker::Apply(PlayerState& track, const brain::v1::SeenPlayer& p, co
 void PlayerTracker::OnHeardOpponent(int unum, const Vector2D& pos, int age) {
   if (unum < 1 || unum > 11) return;
   std::vector<PlayerState>& tracks = tracks_[1];
-  matched_[1].assign(tracks.size(), 0);
+  matched_[1].assign(tracks.size(), 0);  // Nearest skips matched tracks: none here
   int idx = -1;
   for (size_t i = 0; i < tracks.size(); ++i) {
     if (tracks[i].unum == unum) idx = static_cast<int>(i);

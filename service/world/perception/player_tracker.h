@@ -58,9 +58,10 @@ class PlayerTracker {
     // velocity stays and each step moves vel / player_decay (the seen
     // velocity is the decayed one). After that it decays with
     // player_decay. 0: decays from the first cycle. (Session 10, replays
-    // of 6 matches: opponents within 5 m of our ball holder with no
-    // estimate within 3 m 23 % -> 12-19 %; 10 matches against helios-base
-    // 3.80 conceded a match against 5.10: docs/TEAM.md "Session 10".)
+    // of 6 recorded matches: opponents within 5 m of our ball holder with
+    // no estimate within 3 m 22 % -> 11 %; in goals against helios-base
+    // not separable: 3.80 and 5.40 a match in two runs of 10, against 5.10
+    // without it: docs/TEAM.md "Session 10".)
     int sustain_vel_cycles = 10;
   };
 
