@@ -2,10 +2,28 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
+#include <string>
 
 namespace ss2d {
 namespace {
+
+// Encodes `m`; when the text is a valid say of `size` characters, decodes it
+// (in quotes when `quoted`). nullopt, with the failure recorded, otherwise.
+std::optional<SayMessage> RoundTrip(const SayMessage& m, size_t size, bool quoted = false) {
+  const std::string s = EncodeSay(m);
+  if (!IsValidSayText(s) || s.size() != size) {
+    ADD_FAILURE() << "not a valid say of " << size << " characters: '" << s << "'";
+    return std::nullopt;
+  }
+  absl::StatusOr<SayMessage> d = DecodeSay(quoted ? "\"" + s + "\"" : s);
+  if (!d.ok()) {
+    ADD_FAILURE() << s << ": " << d.status();
+    return std::nullopt;
+  }
+  return *d;
+}
 
 TEST(SayCodecTest, BallRoundTripWithinHalfAStep) {
   std::mt19937 rng(7);
@@ -15,11 +33,8 @@ TEST(SayCodecTest, BallRoundTripWithinHalfAStep) {
     m.ball_pos = {ux(rng), uy(rng)};
     m.ball_vel = {uv(rng), uv(rng)};
     m.sender_dist = ud(rng);
-    const std::string s = EncodeSay(m);
-    ASSERT_TRUE(IsValidSayText(s)) << s;
-    ASSERT_EQ(s.size(), 9u);
-    absl::StatusOr<SayMessage> d = DecodeSay(s);
-    ASSERT_TRUE(d.ok()) << s;
+    const std::optional<SayMessage> d = RoundTrip(m, 9);
+    ASSERT_TRUE(d.has_value());
     EXPECT_EQ(d->kind, SayMessage::Kind::kBall);
     EXPECT_LE(std::fabs(d->ball_pos.x - m.ball_pos.x), kSayBallPosStep / 2 + 1e-9);
     EXPECT_LE(std::fabs(d->ball_pos.y - m.ball_pos.y), kSayBallPosStep / 2 + 1e-9);
@@ -66,11 +81,8 @@ TEST(SayCodecTest, PassRoundTripWithinHalfAStep) {
     m.ball_vel = {uv(rng), uv(rng)};
     m.receiver = uu(rng);
     m.target = {ux(rng), uy(rng)};
-    const std::string s = EncodeSay(m);
-    ASSERT_TRUE(IsValidSayText(s)) << s;
-    ASSERT_EQ(s.size(), 10u);
-    absl::StatusOr<SayMessage> d = DecodeSay("\"" + s + "\"");
-    ASSERT_TRUE(d.ok()) << s;
+    const std::optional<SayMessage> d = RoundTrip(m, 10, /*quoted=*/true);
+    ASSERT_TRUE(d.has_value());
     EXPECT_EQ(d->kind, SayMessage::Kind::kPass);
     EXPECT_EQ(d->receiver, m.receiver);
     EXPECT_LE(std::fabs(d->ball_pos.x - m.ball_pos.x), kSayPassBallPosStep / 2 + 1e-9);
@@ -107,11 +119,8 @@ TEST(SayCodecTest, OpponentsRoundTripWithinHalfAStep) {
     for (int k = 0; k < m.num_opponents; ++k) {
       m.opponents[static_cast<size_t>(k)] = {un(rng), {ux(rng), uy(rng)}};
     }
-    const std::string s = EncodeSay(m);
-    ASSERT_TRUE(IsValidSayText(s)) << s;
-    ASSERT_EQ(s.size(), 10u);
-    absl::StatusOr<SayMessage> d = DecodeSay(s);
-    ASSERT_TRUE(d.ok()) << s;
+    const std::optional<SayMessage> d = RoundTrip(m, 10);
+    ASSERT_TRUE(d.has_value());
     ASSERT_EQ(d->kind, SayMessage::Kind::kOpponents);
     ASSERT_EQ(d->num_opponents, m.num_opponents);
     for (int k = 0; k < m.num_opponents; ++k) {
