@@ -263,6 +263,46 @@ TEST(DynamicFormationTest, MidfieldScreensInFrontOfTheBackLine) {
   EXPECT_LT(plain.Home(6, w, TeamPhase::kDefend, sp).x, deep_line + 4.0);
 }
 
+// Attack support: with the ball at their by-line the forwards stand in the
+// box and the midfield behind them (session 11: our winger there had
+// nobody within 20 m), but only while we attack, and never offside.
+TEST(DynamicFormationTest, AttackSupportBringsTheFrontIntoTheBox) {
+  const MatchParams mp = DefaultParams();
+  const ServerParam& sp = mp.server;
+  WorldState w = PlayOn(11, {50.0, 22.0}, 0.0, {50.0, 22.0});
+  w.offside_line_x = 50.0;
+  const DynamicFormation plain;
+  DynamicFormationOptions o;
+  o.attack_support_min_ball_x = 0.0;
+  const DynamicFormation support(o);
+  for (int u : {9, 10}) {
+    EXPECT_LT(plain.Home(u, w, TeamPhase::kAttack, sp).x, 36.0) << u;  // the old shape
+    EXPECT_NEAR(support.Home(u, w, TeamPhase::kAttack, sp).x, o.attack_front_max_x, 1e-9) << u;
+  }
+  for (int u : {7, 8}) {
+    EXPECT_NEAR(support.Home(u, w, TeamPhase::kAttack, sp).x, o.attack_mid_max_x, 1e-9) << u;
+  }
+  EXPECT_NEAR(support.Home(6, w, TeamPhase::kAttack, sp).x, o.attack_dm_max_x, 1e-9);
+  // The backs and the goalie do not move; nor does anybody in defence.
+  for (int u : {1, 2, 3, 4, 5}) {
+    EXPECT_DOUBLE_EQ(support.Home(u, w, TeamPhase::kAttack, sp).x,
+                     plain.Home(u, w, TeamPhase::kAttack, sp).x)
+        << u;
+  }
+  for (int u = 1; u <= 11; ++u) {
+    EXPECT_DOUBLE_EQ(support.Home(u, w, TeamPhase::kDefend, sp).x,
+                     plain.Home(u, w, TeamPhase::kDefend, sp).x)
+        << u;
+  }
+  // Onside still rules: a deep offside line holds the forwards behind it.
+  w.offside_line_x = 40.0;
+  EXPECT_LE(support.Home(10, w, TeamPhase::kAttack, sp).x, 40.0 - o.offside_margin + 1e-9);
+  // Level with a ball in midfield.
+  w.ball.pos = Vector2D(20.0, 0.0);
+  w.offside_line_x = 40.0;
+  EXPECT_NEAR(support.Home(10, w, TeamPhase::kAttack, sp).x, 20.0 + o.attack_front_ahead, 1e-9);
+}
+
 TEST(DynamicFormationTest, BackLineStepsUpBehindTheBall) {
   const MatchParams mp = DefaultParams();
   DynamicFormation f;

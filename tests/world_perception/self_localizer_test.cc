@@ -97,6 +97,48 @@ TEST(SelfLocalizerTest, OutsideThePitch) {
   EXPECT_LT(Percentile(e.face, 0.95), 1.0);
 }
 
+// One flag and one line fix the pose only up to the line's 180-degree
+// reading, and one flag cannot tell the two apart. Session 11 found
+// players near the touch lines, facing out with a narrow view, put 25-30 m
+// off the pitch (the flag's mirror image) about 1 % of the cycles. Every
+// such see, inside the pitch and off it, must land within a metre.
+TEST(SelfLocalizerTest, OneFlagAndALineNearTheEdge) {
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> ux(-56.0, 56.0), uy(22.0, 38.0), ua(-180.0, 180.0),
+      sign(-1.0, 1.0), prior_err(-10.0, 10.0);
+  SeeSynth synth(60.0);
+  SelfLocalizer loc;
+  int cases = 0, far_without_prior = 0, far_with_prior = 0;
+  for (int i = 0; i < 40000 && cases < 300; ++i) {
+    Pose p;
+    p.pos = {ux(rng), sign(rng) < 0.0 ? -uy(rng) : uy(rng)};
+    p.body = ua(rng);
+    const brain::v1::See see = synth.Make(p);
+    int named = 0;
+    for (const auto& m : see.markers()) named += m.in_view() ? 1 : 0;
+    if (named != 1 || see.lines_size() == 0) continue;
+    ++cases;
+    absl::StatusOr<SelfPose> bare = loc.Localize(see);
+    ASSERT_TRUE(bare.ok()) << bare.status();
+    if (bare->pos.Dist(p.pos) > 1.0) ++far_without_prior;
+    absl::StatusOr<SelfPose> with = loc.Localize(see, NormalizeAngle(p.face() + prior_err(rng)));
+    ASSERT_TRUE(with.ok()) << with.status();
+    if (with->pos.Dist(p.pos) > 1.0) {
+      ++far_with_prior;
+      ADD_FAILURE() << "at (" << p.pos.x << " " << p.pos.y << ") face " << p.face() << ": got ("
+                    << with->pos.x << " " << with->pos.y << ") face " << with->face << ", "
+                    << see.lines_size() << " line(s)";
+    }
+  }
+  std::printf("one flag + line: %d cases, %d off by > 1 m without a prior, %d with\n", cases,
+              far_without_prior, far_with_prior);
+  ASSERT_GE(cases, 100);
+  EXPECT_EQ(far_with_prior, 0);
+  // Without a prior only an impossible pose (far off the pitch) is ruled
+  // out; the rest are the inside reading.
+  EXPECT_LT(far_without_prior, cases / 4);
+}
+
 TEST(SelfLocalizerTest, RightSideFrame) {
   SeeSynth synth;
   Pose p;

@@ -101,6 +101,15 @@ Vector2D DynamicFormation::Home(int unum, const WorldState& w, TeamPhase phase,
     const double gap = role == Role::kDefensiveMid ? o.holding_mid_gap : o.mid_gap;
     if (gap > 0.0) x = std::max(x, BackLineX(w, phase) + gap);
   }
+  if (phase == TeamPhase::kAttack && ball.x >= o.attack_support_min_ball_x) {
+    if (role == Role::kWing || role == Role::kForward) {
+      x = std::max(x, std::min(ball.x + o.attack_front_ahead, o.attack_front_max_x));
+    } else if (role == Role::kMidfielder) {
+      x = std::max(x, std::min(ball.x + o.attack_mid_ahead, o.attack_mid_max_x));
+    } else if (role == Role::kDefensiveMid) {
+      x = std::max(x, std::min(ball.x + o.attack_dm_ahead, o.attack_dm_max_x));
+    }
+  }
 
   // Play-mode rules.
   const PlayMode& m = w.play_mode;

@@ -72,6 +72,24 @@ struct DynamicFormationOptions {
   // the lines (match 8). 0 = off.
   double holding_mid_gap = 0.0;
   double mid_gap = 0.0;
+  // Attack support: while we attack with the ball at x >= this, the
+  // forwards and wingers stand at least level with the ball plus
+  // attack_front_ahead (never beyond attack_front_max_x), the midfielders
+  // at ball + attack_mid_ahead (<= attack_mid_max_x), the holding
+  // midfielder at ball + attack_dm_ahead (<= attack_dm_max_x); onside
+  // still rules. helios-base's formation (one table for every phase) has
+  // its forwards about level with the ball up to x 40 and at 45-48 in the
+  // box when the ball is at the by-line, its offensive halves 5-13 m and
+  // its defensive half 14-25 m behind it; ours stood 10-15 m deeper, and
+  // our winger at the by-line had nobody within 20 m (session 11: 351
+  // holds there in 10 matches). Beyond the pitch = off.
+  double attack_support_min_ball_x = 60.0;
+  double attack_front_ahead = 0.0;
+  double attack_front_max_x = 47.0;
+  double attack_mid_ahead = -8.0;
+  double attack_mid_max_x = 40.0;
+  double attack_dm_ahead = -18.0;
+  double attack_dm_max_x = 27.0;
 };
 
 class DynamicFormation {

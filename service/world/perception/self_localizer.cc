@@ -74,24 +74,36 @@ absl::StatusOr<SelfPose> SelfLocalizer::Localize(const brain::v1::See& see,
   }
   if (n == 0) return absl::NotFoundError("see has no named flag");
 
-  // Face from the first usable line (inside-the-pitch reading; the
-  // 180-degree alternative is tried below).
+  // Face from the nearest usable line (inside-the-pitch reading). The
+  // server sends exactly one line to a player inside the pitch and up to two
+  // outside it (sendLines), so two lines mean the outside reading, as
+  // librcsc reads them; with one, both readings are candidates below.
   std::optional<double> line_face;
+  double line_dist = 0.0;
+  int named_lines = 0;
   for (const brain::v1::SeenLine& l : see.lines()) {
     const std::optional<FieldLine> line = LineByName(l.name());
-    if (!line || l.direction() == 0.0) continue;  // 0: sight ~ +-90, ambiguous
+    if (!line) continue;
+    ++named_lines;
+    if (l.direction() == 0.0) continue;  // 0: sight ~ +-90, ambiguous
+    if (line_face && l.distance() >= line_dist) continue;
     // calcLineDir: reported = sight - 90 (sight > 0) or sight + 90 (sight < 0),
     // with sight = line_normal - face.
     const double sight = l.direction() < 0.0 ? l.direction() + 90.0 : l.direction() - 90.0;
     line_face = NormalizeAngle(line->outward_normal - sight);
-    break;
+    line_dist = l.distance();
   }
 
   std::array<double, 3> candidates{};
   int n_cand = 0;
   if (line_face) {
-    candidates[static_cast<size_t>(n_cand++)] = *line_face;
-    candidates[static_cast<size_t>(n_cand++)] = NormalizeAngle(*line_face + 180.0);
+    const double inside = *line_face, outside = NormalizeAngle(*line_face + 180.0);
+    if (named_lines >= 2) {
+      candidates[static_cast<size_t>(n_cand++)] = outside;
+    } else {
+      candidates[static_cast<size_t>(n_cand++)] = inside;
+      candidates[static_cast<size_t>(n_cand++)] = outside;
+    }
   }
   if (n >= 2) {
     // Weighted 2-D Procrustes: the rotation taking face-frame points onto
@@ -123,16 +135,34 @@ absl::StatusOr<SelfPose> SelfLocalizer::Localize(const brain::v1::See& see,
     candidates[static_cast<size_t>(n_cand++)] = *prior_face;
   }
 
+  // The candidate whose flags agree best; a pose no player can have (off
+  // the pitch beyond its margin) loses to any other. One flag agrees with
+  // every face, so then the face nearest the prior wins, else the first.
   double face = candidates[0];
-  double best = 0.0;
   Vector2D pos;
+  double best_spread = 0.0, best_prior_diff = 0.0;
+  bool best_possible = false;
   for (int c = 0; c < n_cand; ++c) {
+    const double cand = candidates[static_cast<size_t>(c)];
     double spread = 0.0;
-    const Vector2D p = MeanPosition(obs, n, candidates[static_cast<size_t>(c)], &spread);
-    if (c == 0 || spread < best) {
-      best = spread;
-      face = candidates[static_cast<size_t>(c)];
+    const Vector2D p = MeanPosition(obs, n, cand, &spread);
+    const bool possible =
+        std::fabs(p.x) <= options_.max_abs_x && std::fabs(p.y) <= options_.max_abs_y;
+    const double prior_diff = prior_face ? std::fabs(AngleDiff(cand, *prior_face)) : 0.0;
+    bool better = c == 0;
+    if (!better && possible != best_possible) {
+      better = possible;
+    } else if (!better && n >= 2) {
+      better = spread < best_spread;
+    } else if (!better) {
+      better = prior_diff < best_prior_diff;
+    }
+    if (better) {
+      face = cand;
       pos = p;
+      best_spread = spread;
+      best_prior_diff = prior_diff;
+      best_possible = possible;
     }
   }
   // The line constrains the face only when its reading (inside/outside)

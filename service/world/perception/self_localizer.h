@@ -63,13 +63,19 @@ class SelfLocalizer {
     // Flags beyond this distance are ignored (their error is largest);
     // 125 = everything on the pitch.
     double max_flag_dist = 125.0;
+    // Where a player can be (global |x|, |y|): the pitch plus the server's
+    // pitch margin (5 m) and a metre of noise. A face whose position falls
+    // beyond loses to any other candidate.
+    double max_abs_x = 52.5 + 5.0 + 1.0;
+    double max_abs_y = 34.0 + 5.0 + 1.0;
   };
 
   SelfLocalizer() : SelfLocalizer(Options{}) {}
   explicit SelfLocalizer(const Options& options) : options_(options) {}
 
-  // Localizes from `see`. `prior_face` (global degrees) is used only when
-  // the see has no line and fewer than two named flags. Fails when the see
+  // Localizes from `see`. `prior_face` (global degrees) is used when the
+  // see has fewer than two named flags: the face itself without a line, the
+  // nearer of the line's two readings with one. Fails when the see
   // has no named flag, or a single flag and no way to know the face.
   absl::StatusOr<SelfPose> Localize(const brain::v1::See& see,
                                     std::optional<double> prior_face = std::nullopt) const;
