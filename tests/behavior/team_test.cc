@@ -712,5 +712,34 @@ TEST_F(PlannerTest, PassesNeedALargerMarginOnThePerceptionModel) {
   EXPECT_GT(full_only, 0);
 }
 
+TEST_F(PlannerTest, AttackPassMarginOnlyBeyondItsLine) {
+  // The same lane slid along, at their by-line and at midfield: with
+  // attack_pass_min_x 36 and margin 0 every pass found before is still
+  // found, some more are at the by-line, and none more at midfield.
+  RuleBasedPlannerOptions attack;
+  attack.attack_pass_min_x = 36.0;
+  attack.attack_pass_margin = 0;
+  RuleBasedOnBallPlanner bold(attack);
+  for (const double x0 : {40.0, 0.0}) {
+    int bold_only = 0;
+    for (double ox = 2.0; ox <= 12.0; ox += 0.5) {
+      WorldState w = PlayOn(9, {x0, -20.0}, 90.0, {x0, -19.4});
+      w.offside_line_x = 52.5;
+      w.teammates.push_back(Player(true, 10, {x0 + 2.0, -8.0}));
+      w.opponents.push_back(Player(false, 3, {x0 + 3.5, -20.0 + ox}));
+      DecisionContext ctx(w, models_);
+      const bool plain = planner_.BestPass(ctx, 3).has_value();
+      const bool any = bold.BestPass(ctx, 3).has_value();
+      EXPECT_TRUE(any || !plain) << "x " << x0 << " opponent " << ox;
+      if (any && !plain) ++bold_only;
+    }
+    if (x0 >= 36.0) {
+      EXPECT_GT(bold_only, 0);
+    } else {
+      EXPECT_EQ(bold_only, 0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ss2d

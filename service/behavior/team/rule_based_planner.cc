@@ -140,7 +140,10 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPass(const DecisionConte
   const KickGeometry g{w.self.pos, w.self.body, w.ball.pos, w.ball.vel};
   const double half_l = sp.pitch_length * 0.5 - 1.0;
   const double half_w = sp.pitch_width * 0.5 - 1.0;
-  const int need_margin = w.from_fullstate ? options_.pass_margin : options_.perception_pass_margin;
+  int need_margin = w.from_fullstate ? options_.pass_margin : options_.perception_pass_margin;
+  if (w.ball.pos.x >= options_.attack_pass_min_x) {
+    need_margin = std::min(need_margin, options_.attack_pass_margin);
+  }
   std::optional<OnBallAction> best;
   for (const PlayerState& t : w.teammates) {
     if (t.unum <= 0 || t.pos_count > options_.max_receiver_pos_count) continue;

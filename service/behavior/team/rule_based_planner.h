@@ -86,6 +86,14 @@ struct RuleBasedPlannerOptions {
   double pass_fast_end_speed = 0.0;
   // Clear: directions this far apart (degrees, at least 1).
   double clear_angle_step = 15.0;
+  // Passes from a ball at x >= attack_pass_min_x need only
+  // attack_pass_margin cycles (when that is less than the margin above):
+  // at their by-line a lost ball is far from our goal, and holding there
+  // loses it anyway (session 11: with the front in the box, 483 holds in
+  // 3 matches at x >= 45, a teammate within 20 m in each, every pass
+  // through the packed box short of the margin). Beyond the pitch = off.
+  double attack_pass_min_x = 60.0;
+  int attack_pass_margin = 0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
