@@ -712,6 +712,28 @@ TEST_F(PlannerTest, PassesNeedALargerMarginOnThePerceptionModel) {
   EXPECT_GT(full_only, 0);
 }
 
+TEST_F(PlannerTest, GoalAngleWeightPrefersTheBoxToTheByLine) {
+  const ServerParam& sp = mp_.server;
+  const Vector2D by_line(51.0, -14.0), spot(41.5, 0.0);
+  // agent2d's value alone prefers the by-line to the penalty spot.
+  EXPECT_GT(planner_.FieldValue(by_line, sp), planner_.FieldValue(spot, sp));
+  RuleBasedPlannerOptions angle;
+  angle.goal_angle_weight = 0.3;
+  const RuleBasedOnBallPlanner inside(angle);
+  EXPECT_GT(inside.FieldValue(spot, sp), inside.FieldValue(by_line, sp));
+  // Free on the wing 15 m from the by-line: the dribble cuts inside.
+  WorldState w = PlayOn(9, {38.0, -22.0}, 0.0, {38.6, -22.0});
+  w.opponents.push_back(Player(false, 1, {51.5, 0.0}));
+  DecisionContext ctx(w, models_);
+  const std::optional<OnBallAction> plain = planner_.BestDribble(ctx);
+  const std::optional<OnBallAction> cut = inside.BestDribble(ctx);
+  ASSERT_TRUE(plain.has_value());
+  ASSERT_TRUE(cut.has_value());
+  EXPECT_LT(std::fabs(cut->target.y), std::fabs(plain->target.y) - 1.0)
+      << "plain (" << plain->target.x << " " << plain->target.y << ") cut (" << cut->target.x << " "
+      << cut->target.y << ")";
+}
+
 TEST_F(PlannerTest, AttackPassMarginOnlyBeyondItsLine) {
   // The same lane slid along, at their by-line and at midfield: with
   // attack_pass_min_x 36 and margin 0 every pass found before is still

@@ -45,10 +45,17 @@ const char* IntentName(OnBallAction::Kind kind) {
   return n != nullptr ? n->intent : "on_ball";
 }
 
-double RuleBasedOnBallPlanner::FieldValue(const Vector2D& p, const ServerParam& sp) {
+double RuleBasedOnBallPlanner::FieldValue(const Vector2D& p, const ServerParam& sp) const {
   // agent2d's sample field evaluator: x + max(0, 40 - distance to goal).
   const Vector2D goal(sp.pitch_length * 0.5, 0.0);
-  return p.x + std::max(0.0, 40.0 - p.Dist(goal));
+  double value = p.x + std::max(0.0, 40.0 - p.Dist(goal));
+  if (options_.goal_angle_weight > 0.0 && p.x < goal.x) {
+    const double half = sp.goal_width * 0.5;
+    const double a = (Vector2D(goal.x, half) - p).Angle();
+    const double b = (Vector2D(goal.x, -half) - p).Angle();
+    value += options_.goal_angle_weight * std::fabs(AngleDiff(a, b));
+  }
+  return value;
 }
 
 double RuleBasedOnBallPlanner::MaxSpeed(const DecisionContext& ctx, double dir,

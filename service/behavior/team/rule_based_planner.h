@@ -94,6 +94,13 @@ struct RuleBasedPlannerOptions {
   // through the packed box short of the margin). Beyond the pitch = off.
   double attack_pass_min_x = 60.0;
   int attack_pass_margin = 0;
+  // Field value: this much per degree of the angle their goal mouth spans
+  // from the ball (about 65 at the penalty spot, 30 at 25 m out in the
+  // middle, under 10 at the by-line). agent2d's value alone is all but
+  // indifferent between the by-line and the edge of the box, and our
+  // dribbles ran to the by-line (session 11: 583 holds 20-25 m from the
+  // goal in 10 matches, none a shot). 0 = off.
+  double goal_angle_weight = 0.0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
@@ -110,8 +117,10 @@ class RuleBasedOnBallPlanner : public OnBallPlanner {
   std::optional<OnBallAction> BestDribble(const DecisionContext& ctx) const;
   OnBallAction Clear(const DecisionContext& ctx, int max_kicks) const;
 
-  // The value of having the ball at `p` (our frame).
-  static double FieldValue(const Vector2D& p, const ServerParam& sp);
+  // The value of having the ball at `p` (our frame): agent2d's
+  // x + max(0, 40 - distance to their goal), plus goal_angle_weight per
+  // degree of their goal mouth seen from `p`.
+  double FieldValue(const Vector2D& p, const ServerParam& sp) const;
 
  private:
   // The fastest first speed the kicker can give along `dir` with up to
