@@ -37,6 +37,10 @@ configMapGenerator:
       - strategies/rules_ball_in_view.textproto
       - strategies/rules_scan.textproto
       - strategies/rules_say_ball_only.textproto
+      - strategies/rules_attack_support.textproto
+      - strategies/rules_cross.textproto
+      - strategies/rules_cross_front.textproto
+      - strategies/rules_goal_angle.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain
