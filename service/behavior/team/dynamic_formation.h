@@ -82,7 +82,9 @@ struct DynamicFormationOptions {
   // box when the ball is at the by-line, its offensive halves 5-13 m and
   // its defensive half 14-25 m behind it; ours stood 10-15 m deeper, and
   // our winger at the by-line had nobody within 20 m (session 11: 351
-  // holds there in 10 matches). Beyond the pitch = off.
+  // holds there in 10 matches). Beyond the pitch = off: at 0, 10 matches
+  // conceded 4.80 beside main's 3.50 and shot 1.0 times a match (1.5);
+  // with the forwards only (and crosses), 3.90 and 1.1.
   double attack_support_min_ball_x = 60.0;
   double attack_front_ahead = 0.0;
   double attack_front_max_x = 47.0;

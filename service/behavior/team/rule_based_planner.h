@@ -91,7 +91,9 @@ struct RuleBasedPlannerOptions {
   // at their by-line a lost ball is far from our goal, and holding there
   // loses it anyway (session 11: with the front in the box, 483 holds in
   // 3 matches at x >= 45, a teammate within 20 m in each, every pass
-  // through the packed box short of the margin). Beyond the pitch = off.
+  // through the packed box short of the margin). Beyond the pitch = off:
+  // at 36 and 0, 10 matches conceded 4.00 and shot 0.9 times a match
+  // (main: 3.50 and 1.5); the passes stayed short of margin 0 too.
   double attack_pass_min_x = 60.0;
   int attack_pass_margin = 0;
   // Field value: this much per degree of the angle their goal mouth spans
@@ -99,7 +101,8 @@ struct RuleBasedPlannerOptions {
   // middle, under 10 at the by-line). agent2d's value alone is all but
   // indifferent between the by-line and the edge of the box, and our
   // dribbles ran to the by-line (session 11: 583 holds 20-25 m from the
-  // goal in 10 matches, none a shot). 0 = off.
+  // goal in 10 matches, none a shot). 0 = off: at 0.3, 10 matches
+  // conceded 3.80 and shot 0.4 times a match (main beside it: 5.10, 0.9).
   double goal_angle_weight = 0.0;
 };
 
