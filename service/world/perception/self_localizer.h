@@ -1,15 +1,19 @@
 // SelfLocalizer: the observer's position and face direction from one `see`.
 //
-// Method (one see, no history needed):
-//  1. Face direction candidates: from a seen line (the server reports the
-//     angle between the line of sight and the line, rcssserver
+// Method (one see; the prior face only breaks a one-flag tie):
+//  1. Face direction candidates: from the nearest seen line (the server
+//     reports the angle between the line of sight and the line, rcssserver
 //     visualsenderplayer.cpp sendLine/calcLineDir), which fixes the face up
-//     to 180 degrees; otherwise from a weighted rigid alignment (2-D
-//     Procrustes) of the seen flags' relative positions onto their known
-//     global positions; otherwise from the caller's prior.
+//     to 180 degrees -- both readings with one line, the outside-the-pitch
+//     reading with two (the server sends two only off the pitch); and from
+//     a weighted rigid alignment (2-D Procrustes) of the seen flags'
+//     relative positions onto their known global positions; otherwise from
+//     the caller's prior.
 //  2. For each candidate, the position is the inverse-variance weighted mean
-//     of (flag - polar(dist, face + dir)); the candidate whose flags agree
-//     best wins (this resolves the 180-degree line ambiguity).
+//     of (flag - polar(dist, face + dir)). A position off the pitch (beyond
+//     its margin) loses; then, with two or more flags, the candidate whose
+//     flags agree best wins; with one flag (every face agrees) the one
+//     nearest the prior face, else the first.
 //  3. Gauss-Newton refinement of (x, y, face) over all flag distances and
 //     directions and the line direction, each weighted by its quantization
 //     error (see Options).
