@@ -40,6 +40,7 @@ configMapGenerator:
       - strategies/rules_attack_support.textproto
       - strategies/rules_cross.textproto
       - strategies/rules_cross_front.textproto
+      - strategies/rules_through.textproto
       - strategies/rules_goal_angle.textproto
 images:
   - name: ss2d-brain

@@ -763,5 +763,43 @@ TEST_F(PlannerTest, AttackPassMarginOnlyBeyondItsLine) {
   }
 }
 
+TEST_F(PlannerTest, ThroughPassesGoBehindTheirLineOnlyForAnOnsideReceiver) {
+  // Our forward 1.5 m onside, open space behind their line: the plain pass
+  // meets him short of where he stands, the through ball ahead of him,
+  // at the line.
+  RuleBasedPlannerOptions through;
+  through.through_pass_max_move = 15.0;
+  RuleBasedOnBallPlanner deep(through);
+  auto make = [](double forward_x) {
+    WorldState w = PlayOn(8, {15.0, 0.0}, 0.0, {15.6, 0.0});
+    w.offside_line_x = 30.0;
+    w.teammates.push_back(Player(true, 9, {forward_x, 6.0}));
+    w.opponents.push_back(Player(false, 1, {50.0, 0.0}));
+    w.opponents.push_back(Player(false, 2, {30.0, -8.0}, 180.0));
+    w.opponents.push_back(Player(false, 3, {30.0, 14.0}, 180.0));
+    w.opponents.push_back(Player(false, 6, {17.5, -3.0}, 180.0));
+    return w;
+  };
+  WorldState onside = make(28.5);
+  DecisionContext ctx(onside, models_);
+  const std::optional<OnBallAction> plain = planner_.BestPass(ctx, 3);
+  const std::optional<OnBallAction> ball = deep.BestPass(ctx, 3);
+  ASSERT_TRUE(plain.has_value());
+  ASSERT_TRUE(ball.has_value());
+  EXPECT_EQ(ball->receiver_unum, 9);
+  EXPECT_LT(plain->target.x, 28.5);
+  EXPECT_GT(ball->target.x, 29.5);
+  EXPECT_GT(ball->value, plain->value);
+  // Within the onside margin of the line he gets the plain pass only.
+  WorldState tight = make(29.5);
+  DecisionContext tight_ctx(tight, models_);
+  const std::optional<OnBallAction> p = planner_.BestPass(tight_ctx, 3);
+  const std::optional<OnBallAction> t = deep.BestPass(tight_ctx, 3);
+  ASSERT_TRUE(p.has_value());
+  ASSERT_TRUE(t.has_value());
+  EXPECT_NEAR(t->target.x, p->target.x, 1e-9);
+  EXPECT_NEAR(t->target.y, p->target.y, 1e-9);
+}
+
 }  // namespace
 }  // namespace ss2d

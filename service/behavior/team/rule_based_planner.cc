@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace ss2d {
 namespace {
@@ -160,13 +161,31 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPass(const DecisionConte
     if (d0 < options_.pass_min_dist || d0 > options_.pass_max_dist) continue;
     const InterceptPlayer receiver = ctx.AsInterceptPlayer(t);
     const Vector2D to_goal = (Vector2D(sp.pitch_length * 0.5, 0.0) - t.pos).WithLength(1.0);
-    const std::array<Vector2D, 4> points = {
+    const size_t onside_points = 4;
+    std::vector<Vector2D> points = {
         t.pos + t.vel, t.pos + to_goal * options_.lead_dist,
         t.pos + Vector2D(options_.lead_dist, 0.0),
         t.pos + Vector2D(0.0, t.pos.y > 0 ? -options_.lead_dist : options_.lead_dist)};
-    for (const Vector2D& p : points) {
+    if (options_.through_pass_max_move > 0.0 && options_.through_pass_move_step > 0.0 &&
+        options_.through_pass_angles > 0 &&
+        t.pos.x <= w.offside_line_x - options_.through_pass_onside_margin) {
+      const double goal_dir = to_goal.Angle();
+      for (double move = options_.through_pass_move_step;
+           move <= options_.through_pass_max_move + 1e-9; move += options_.through_pass_move_step) {
+        for (int k = 0; k < options_.through_pass_angles; ++k) {
+          const double ang =
+              options_.through_pass_angles == 1
+                  ? 0.0
+                  : -options_.through_pass_half_angle + 2.0 * options_.through_pass_half_angle * k /
+                                                            (options_.through_pass_angles - 1);
+          points.push_back(t.pos + Vector2D::Polar(move, goal_dir + ang));
+        }
+      }
+    }
+    for (size_t pi = 0; pi < points.size(); ++pi) {
+      const Vector2D& p = points[pi];
       if (std::fabs(p.x) > half_l || std::fabs(p.y) > half_w) continue;
-      if (p.x > w.offside_line_x + 0.5 && p.x > w.ball.pos.x) continue;
+      if (pi < onside_points && p.x > w.offside_line_x + 0.5 && p.x > w.ball.pos.x) continue;
       const double dist = p.Dist(w.ball.pos);
       const double dir = (p - w.ball.pos).Angle();
       const double max_speed = MaxSpeed(ctx, dir, max_kicks);

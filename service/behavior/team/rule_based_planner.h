@@ -2,7 +2,8 @@
 //
 // In order: shoot when a shot at some point of the goal mouth beats every
 // opponent (goalie included, catch area) by `shot_margin` cycles; else
-// the best safe pass (direct or leading, receiver's intercept before every
+// the best safe pass (direct, leading, or -- through_pass_* -- into the space
+// ahead of an onside receiver; receiver's intercept before every
 // opponent's by `pass_margin` cycles, from the physics InterceptEstimator)
 // or forward dribble, whichever gains more by a simple field value; else
 // hold when nobody presses; else clear: toward a teammate who reaches the
@@ -104,6 +105,18 @@ struct RuleBasedPlannerOptions {
   // goal in 10 matches, none a shot). 0 = off: at 0.3, 10 matches
   // conceded 3.80 and shot 0.4 times a match (main beside it: 5.10, 0.9).
   double goal_angle_weight = 0.0;
+  // Through passes: also aim at points this far ahead of each receiver
+  // (every through_pass_move_step metres up to through_pass_max_move),
+  // through_pass_angles directions within +-through_pass_half_angle of the
+  // receiver's line to their goal. The point may lie beyond their offside
+  // line (only the receiver's position at the kick counts) when the
+  // receiver is at least through_pass_onside_margin metres onside. The
+  // other pass points stay onside. 0 = off.
+  double through_pass_max_move = 0.0;
+  double through_pass_move_step = 5.0;
+  double through_pass_half_angle = 30.0;
+  int through_pass_angles = 3;
+  double through_pass_onside_margin = 1.0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
