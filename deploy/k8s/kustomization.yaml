@@ -41,6 +41,9 @@ configMapGenerator:
       - strategies/rules_cross.textproto
       - strategies/rules_cross_front.textproto
       - strategies/rules_through.textproto
+      - strategies/chain_stay.textproto
+      - strategies/chain_stay_clear.textproto
+      - strategies/chain_stay_support.textproto
       - strategies/rules_goal_angle.textproto
 images:
   - name: ss2d-brain

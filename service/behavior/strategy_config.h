@@ -111,6 +111,11 @@ struct StrategyConfig {
   // InterceptSkillOptions::small_turn_dash_angle for the intercept runs
   // (degrees). 0: off.
   double intercept_small_turn_dash_angle = 0.0;
+  // The chain planner: when its best chain holds the ball with an opponent
+  // within this (metres) of it, the rules decide instead (a clear, a pass
+  // or a dribble; a pressed hold was stolen 11 times in one chain_stay
+  // match). 0: off.
+  double chain_pressed_hold_dist = 0.0;
 };
 
 }  // namespace ss2d

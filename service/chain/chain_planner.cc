@@ -21,7 +21,8 @@ ChainPlanner::ChainPlanner(const ChainModels& models, const ChainConfig& config,
 }
 
 ChainResult ChainPlanner::Plan(const WorldState& world, SearchClock::TimePoint deadline) {
-  return search_->Search(PredictState::FromWorld(world, models_), deadline);
+  return search_->Search(
+      PredictState::FromWorld(world, models_, config_.opponents.staleness_factor), deadline);
 }
 
 ChainResult ChainPlanner::Plan(const PredictState& root, const SearchLimits& limits) {

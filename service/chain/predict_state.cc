@@ -6,8 +6,13 @@
 namespace ss2d::chain {
 namespace {
 
-PlayerSnap Snap(const PlayerState& p) {
+// `staleness_factor` > 0: the snap's stale_cycles from the player's
+// pos_count (capped at 10 cycles).
+PlayerSnap Snap(const PlayerState& p, double staleness_factor) {
   PlayerSnap s;
+  if (staleness_factor > 0.0) {
+    s.stale_cycles = static_cast<int>(staleness_factor * std::min(p.pos_count, 10));
+  }
   s.unum = p.unum;
   s.type_id = p.type_id;
   s.goalie = p.goalie;
@@ -22,11 +27,12 @@ PlayerSnap Snap(const PlayerState& p) {
 // there are more than `cap` (otherwise in their original order).
 template <size_t N>
 int CopyPlayers(const std::vector<PlayerState>& players, const Vector2D& ball, int cap,
-                std::array<PlayerSnap, N>* out, int start) {
+                std::array<PlayerSnap, N>* out, int start, double staleness_factor) {
   const int room = cap - start;
   if (static_cast<int>(players.size()) <= room) {
     int n = start;
-    for (const PlayerState& p : players) (*out)[static_cast<size_t>(n++)] = Snap(p);
+    for (const PlayerState& p : players)
+      (*out)[static_cast<size_t>(n++)] = Snap(p, staleness_factor);
     return n;
   }
   std::vector<const PlayerState*> sorted;
@@ -37,13 +43,14 @@ int CopyPlayers(const std::vector<PlayerState>& players, const Vector2D& ball, i
   });
   int n = start;
   for (int i = 0; i < room; ++i)
-    (*out)[static_cast<size_t>(n++)] = Snap(*sorted[static_cast<size_t>(i)]);
+    (*out)[static_cast<size_t>(n++)] = Snap(*sorted[static_cast<size_t>(i)], staleness_factor);
   return n;
 }
 
 }  // namespace
 
-PredictState PredictState::FromWorld(const WorldState& world, const ChainModels& models) {
+PredictState PredictState::FromWorld(const WorldState& world, const ChainModels& models,
+                                     double staleness_factor) {
   PredictState s;
   s.ball_pos = world.ball.pos;
   s.ball_vel = world.ball.vel;
@@ -59,9 +66,9 @@ PredictState PredictState::FromWorld(const WorldState& world, const ChainModels&
   self.vel = world.self.vel;
   self.body = world.self.body;
   s.teammates[0] = self;
-  s.num_teammates = CopyPlayers(world.teammates, s.ball_pos, kMaxTeammates, &s.teammates, 1);
-  s.num_opponents = CopyPlayers(world.opponents, s.ball_pos, kMaxOpponents, &s.opponents, 0);
-
+  s.num_teammates = CopyPlayers(world.teammates, s.ball_pos, kMaxTeammates, &s.teammates, 1, 0.0);
+  s.num_opponents = CopyPlayers(world.opponents, s.ball_pos, kMaxOpponents, &s.opponents, 0,
+                                world.from_fullstate ? 0.0 : staleness_factor);
   const double self_kickable = models.type(self.type_id).type.kickable_area;
   if (self.pos.Dist(s.ball_pos) <= self_kickable) {
     s.holder_unum = self.unum;

@@ -32,6 +32,10 @@ struct PlayerSnap {
   Vector2D pos;
   Vector2D vel;
   double body = 0.0;  // degrees
+  // Cycles an opponent may be nearer than `pos` shows: its reach is this
+  // much shorter (FromWorld: staleness_factor x its pos_count, at most 10
+  // cycles of it; 0 for our players and on fullstate).
+  int stale_cycles = 0;
 };
 
 struct PredictState {
@@ -60,7 +64,8 @@ struct PredictState {
   // The root state of a decision. The holder is self when the ball is in
   // its kickable area, else the nearest teammate that can kick it, else
   // nobody (0).
-  static PredictState FromWorld(const WorldState& world, const ChainModels& models);
+  static PredictState FromWorld(const WorldState& world, const ChainModels& models,
+                                double staleness_factor = 0.0);
 
   // The teammate (self included) with `unum`, or nullptr.
   const PlayerSnap* FindTeammate(int unum) const;
@@ -100,6 +105,11 @@ class SimpleOpponentPredictor : public OpponentPredictor {
     // Nobody comes closer than this to the ball's new position (metres;
     // about the kickable area).
     double stop_distance = 1.0;
+    // Not a movement: how FromWorld reads the perceived opponents. One seen
+    // n cycles ago reaches a ball staleness_factor x min(n, 10) cycles
+    // sooner in every reach check of the chain (the rules' own
+    // opponent_staleness_factor is 0.5). 0 = positions taken as seen.
+    double staleness_factor = 0.0;
   };
 
   explicit SimpleOpponentPredictor(const ChainModels& models);

@@ -36,17 +36,23 @@ OpponentReach FirstOpponentReach(const ChainModels& models, const PredictState& 
   OpponentReach best;
   horizon = std::clamp(horizon, 0, ChainModels::kMaxCycles);
   const Vector2D end = models.ball().FuturePos(ball.pos, ball.vel, horizon);
-  const InterceptEstimator& estimator = models.intercept(horizon);
   const double ball_decay = models.ball().decay();
   for (int i = 0; i < state.num_opponents; ++i) {
     const PlayerSnap& o = state.opponents[static_cast<size_t>(i)];
     const TypeModels& tm = models.type(o.type_id);
+    // A stale opponent reaches the ball stale_cycles sooner than its
+    // position shows: it may look up to that many cycles further ahead.
+    const int stale = std::clamp(o.stale_cycles, 0, ChainModels::kMaxCycles);
+    const int look = std::min(horizon + stale, ChainModels::kMaxCycles);
+    auto reach_at = [&](int n) {
+      return tm.dash_reach[static_cast<size_t>(std::min(n, ChainModels::kMaxCycles))];
+    };
     const double control = o.goalie ? std::max(tm.type.kickable_area, tm.type.max_catchable_dist)
                                     : tm.type.kickable_area;
     const double pdecay = tm.type.player_decay;
     // Coarse bound: the whole segment is out of the opponent's reach.
     const double drift = o.vel.Length() / std::max(1e-6, 1.0 - pdecay);
-    const double reach = tm.dash_reach[static_cast<size_t>(horizon)] + drift + control + 0.01;
+    const double reach = reach_at(horizon + stale) + drift + control + 0.01;
     if (SegmentDist(o.pos, ball.pos, end) > reach) continue;
     // Fine bound, cycle by cycle without square roots: the estimator's own
     // quick test (distance from the drift position minus the control
@@ -54,21 +60,31 @@ OpponentReach FirstOpponentReach(const ChainModels& models, const PredictState& 
     const int frozen = o.tackling ? kTacklingFrozen : 0;
     Vector2D bpos = ball.pos, bvel = ball.vel, ipos = o.pos, ivel = o.vel;
     bool maybe = false;
+    int first = 0;
     for (int n = 0; n <= horizon && !maybe; ++n) {
+      first = n;
       if (n > 0) {
         bpos += bvel;
         bvel *= ball_decay;
         ipos += ivel;
         ivel *= pdecay;
       }
-      const int avail = std::max(0, n - frozen);
-      const double r = control + tm.dash_reach[static_cast<size_t>(avail)] + 0.01;
+      const int avail = std::max(0, n - frozen) + stale;
+      const double r = control + reach_at(avail) + 0.01;
       maybe = bpos.SquaredDist(ipos) <= r * r;
     }
     if (!maybe) continue;
-    const InterceptResult res = estimator.Estimate(ToInterceptPlayer(o, false), ball);
-    if (res.cycles <= horizon && res.cycles < best.cycles) {
-      best.cycles = res.cycles;
+    const InterceptResult res = models.intercept(look).Estimate(ToInterceptPlayer(o, false), ball);
+    int cycles = InterceptResult::kNever;
+    if (res.cycles <= look) {
+      cycles = std::max(first, res.cycles - stale);
+    } else if (stale > 0) {
+      // Out of reach from where it was seen, but it may be nearer: the
+      // first cycle the ball comes within its inflated dash reach.
+      cycles = first;
+    }
+    if (cycles <= horizon && cycles < best.cycles) {
+      best.cycles = cycles;
       best.index = i;
     }
   }

@@ -32,7 +32,11 @@ InterceptPlayer ToInterceptPlayer(const PlayerSnap& p, bool ours);
 
 // The first opponent of `state` to control the ball released at
 // `ball.pos` with `ball.vel` (cycle 0 = the release), considering only
-// cycles <= `horizon` (clamped to ChainModels::kMaxCycles).
+// cycles <= `horizon` (clamped to ChainModels::kMaxCycles). A stale
+// opponent (stale_cycles > 0) may be that many cycles of running nearer:
+// its intercept cycles less stale_cycles, and when it cannot reach the
+// ball from where it was seen, the first cycle the ball comes within its
+// dash reach of stale_cycles more (turns ignored).
 OpponentReach FirstOpponentReach(const ChainModels& models, const PredictState& state,
                                  const BallKinematics& ball, int horizon);
 

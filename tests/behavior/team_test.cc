@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "service/behavior/skills/decision_context.h"
+#include "service/behavior/team/chain_on_ball_planner.h"
 #include "service/behavior/team/defensive_assigner.h"
 #include "service/behavior/team/dynamic_formation.h"
 #include "service/behavior/team/goalie.h"
@@ -799,6 +800,35 @@ TEST_F(PlannerTest, ThroughPassesGoBehindTheirLineOnlyForAnOnsideReceiver) {
   ASSERT_TRUE(t.has_value());
   EXPECT_NEAR(t->target.x, p->target.x, 1e-9);
   EXPECT_NEAR(t->target.y, p->target.y, 1e-9);
+}
+
+TEST_F(PlannerTest, ChainHandsAPressedHoldToTheRules) {
+  // Pressed from the front in midfield, nobody to pass to: the chain holds
+  // (its clear is for our third only); with chain_pressed_hold_dist the
+  // rules decide instead and never hold with the opponent that near.
+  chain::ChainConfig config;
+  config.evaluator.risk_weight = 0.0;
+  config.opponents.mode = chain::SimpleOpponentPredictor::Mode::kStay;
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+  w.opponents.push_back(Player(false, 6, {2.0, 0.0}, 180.0));
+  w.opponents.push_back(Player(false, 7, {2.5, 1.5}, 180.0));
+  w.opponents.push_back(Player(false, 8, {2.5, -1.5}, 180.0));
+  w.opponents.push_back(Player(false, 9, {0.5, 2.0}, -90.0));
+  w.opponents.push_back(Player(false, 10, {0.5, -2.0}, 90.0));
+  DecisionContext ctx(w, models_);
+  ChainOnBallPlanner plain(config, RuleBasedPlannerOptions{});
+  const OnBallAction held = plain.Plan(ctx, {});
+  ASSERT_EQ(held.kind, OnBallAction::Kind::kHold);
+  ChainOnBallPlanner handing(config, RuleBasedPlannerOptions{}, 3.0);
+  const OnBallAction ruled = handing.Plan(ctx, {});
+  EXPECT_NE(ruled.kind, OnBallAction::Kind::kHold);
+  EXPECT_EQ(ruled.kind, planner_.Plan(ctx, {}).kind);
+  // With the opponents farther than that, the chain's hold stands.
+  for (PlayerState& o : w.opponents) o.pos = o.pos * 3.0;
+  DecisionContext far_ctx(w, models_);
+  if (plain.Plan(far_ctx, {}).kind == OnBallAction::Kind::kHold) {
+    EXPECT_EQ(handing.Plan(far_ctx, {}).kind, OnBallAction::Kind::kHold);
+  }
 }
 
 }  // namespace

@@ -81,6 +81,34 @@ TEST_F(PassGeneratorTest, PassThroughOpponentReachIsRejected) {
   }
 }
 
+TEST_F(PassGeneratorTest, StaleOpponentsReachTheLaneSooner) {
+  // An opponent slid away from the lane, seen 8 cycles ago: with a
+  // staleness factor of 0.5 it reaches 4 cycles sooner, so every pass kept
+  // for it is kept for a fresh one, and some are dropped.
+  PassGenerator gen(models_);
+  int fresh_only = 0;
+  for (double oy = 1.0; oy <= 12.0; oy += 0.5) {
+    WorldState w = KickerWorld(Vector2D(0, 0));
+    AddTeammate(&w, 9, Vector2D(15, 0));
+    AddOpponent(&w, 1, Vector2D(50, 0), 180.0, true);
+    AddOpponent(&w, 2, Vector2D(30, -15));  // the receiver onside
+    AddOpponent(&w, 5, Vector2D(8.0, oy), 90.0);
+    w.opponents.back().pos_count = 8;
+    std::vector<CooperativeAction> fresh, stale;
+    gen.Generate(PredictState::FromWorld(w, models_), 0, &fresh);
+    const PredictState s = PredictState::FromWorld(w, models_, 0.5);
+    EXPECT_EQ(s.opponents[2].stale_cycles, 4);
+    gen.Generate(s, 0, &stale);
+    const int f = Count(fresh, 9, PassKind::kDirect), t = Count(stale, 9, PassKind::kDirect);
+    EXPECT_TRUE(f > 0 || t == 0) << "opponent y " << oy;
+    fresh_only += f > 0 && t == 0;
+    // On fullstate the positions are exact: no staleness.
+    w.from_fullstate = true;
+    EXPECT_EQ(PredictState::FromWorld(w, models_, 0.5).opponents[2].stale_cycles, 0);
+  }
+  EXPECT_GT(fresh_only, 0);
+}
+
 TEST_F(PassGeneratorTest, OffsideAndFarReceiversAreIgnored) {
   WorldState w = KickerWorld(Vector2D(0, 0));
   AddTeammate(&w, 9, Vector2D(30, 0));   // beyond the second-last opponent

@@ -5,8 +5,9 @@
 namespace ss2d {
 
 ChainOnBallPlanner::ChainOnBallPlanner(const chain::ChainConfig& config,
-                                       const RuleBasedPlannerOptions& rules)
-    : config_(config), rules_(rules) {}
+                                       const RuleBasedPlannerOptions& rules,
+                                       double pressed_hold_dist)
+    : config_(config), rules_(rules), pressed_hold_dist_(pressed_hold_dist) {}
 
 OnBallAction ChainOnBallPlanner::Translate(const chain::CooperativeAction& a) {
   OnBallAction out;
@@ -49,6 +50,12 @@ OnBallAction ChainOnBallPlanner::Plan(const DecisionContext& ctx, const OnBallRe
   }
   const chain::ChainResult r = planner_->Plan(ctx.world(), request.deadline);
   if (r.actions.empty()) return rules_.Plan(ctx, request);
+  if (pressed_hold_dist_ > 0.0 && r.actions.front().kind == chain::ActionKind::kHold) {
+    const PlayerState* opp = ctx.NearestOpponent(ctx.ball().pos);
+    if (opp != nullptr && opp->pos.Dist(ctx.ball().pos) <= pressed_hold_dist_) {
+      return rules_.Plan(ctx, request);
+    }
+  }
   OnBallAction out = Translate(r.actions.front());
   out.value = r.value;
   out.nodes = r.nodes_evaluated;
@@ -62,7 +69,8 @@ OnBallAction ChainOnBallPlanner::Plan(const DecisionContext& ctx, const OnBallRe
 
 std::unique_ptr<OnBallPlanner> MakeChainOnBallPlanner(const StrategyConfig& config) {
   const chain::ChainConfig chain_config = config.chain ? *config.chain : chain::ChainConfig{};
-  return std::make_unique<ChainOnBallPlanner>(chain_config, config.rules);
+  return std::make_unique<ChainOnBallPlanner>(chain_config, config.rules,
+                                              config.chain_pressed_hold_dist);
 }
 
 }  // namespace ss2d

@@ -3,7 +3,9 @@
 // translated to an OnBallAction for the skills (kicks are re-solved by
 // the KickExecutor from the observed ball, so the chain's first_step is
 // not needed). In set plays, chains whose first action is not a one-kick
-// action fall back to the rule-based planner.
+// action fall back to the rule-based planner. With pressed_hold_dist > 0,
+// a chain that would hold the ball with an opponent within that distance
+// of it hands the decision to the rules too (they clear or pass).
 //
 // Owns the ChainModels and the planner, rebuilt when the match parameters
 // change. One per player session; not thread-safe.
@@ -22,7 +24,8 @@ namespace ss2d {
 
 class ChainOnBallPlanner : public OnBallPlanner {
  public:
-  ChainOnBallPlanner(const chain::ChainConfig& config, const RuleBasedPlannerOptions& rules);
+  ChainOnBallPlanner(const chain::ChainConfig& config, const RuleBasedPlannerOptions& rules,
+                     double pressed_hold_dist = 0.0);
 
   const char* name() const override { return "chain"; }
   OnBallAction Plan(const DecisionContext& ctx, const OnBallRequest& request) override;
@@ -33,6 +36,7 @@ class ChainOnBallPlanner : public OnBallPlanner {
  private:
   chain::ChainConfig config_;
   RuleBasedOnBallPlanner rules_;
+  double pressed_hold_dist_ = 0.0;
   std::unique_ptr<chain::ChainModels> models_;
   std::unique_ptr<chain::ChainPlanner> planner_;
   const SkillModels* built_for_ = nullptr;
