@@ -114,7 +114,9 @@ struct StrategyConfig {
   // The chain planner: when its best chain holds the ball with an opponent
   // within this (metres) of it, the rules decide instead (a clear, a pass
   // or a dribble; a pressed hold was stolen 11 times in one chain_stay
-  // match). 0: off.
+  // match). 0: off: at 3 with chain_stay's chain (session 12,
+  // chain_stay_clear), 3 matches conceded 7.33 and kept the ball 7.6 kicks
+  // a possession (chain_stay: 17.4).
   double chain_pressed_hold_dist = 0.0;
 };
 

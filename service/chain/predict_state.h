@@ -108,7 +108,8 @@ class SimpleOpponentPredictor : public OpponentPredictor {
     // Not a movement: how FromWorld reads the perceived opponents. One seen
     // n cycles ago reaches a ball staleness_factor x min(n, 10) cycles
     // sooner in every reach check of the chain (the rules' own
-    // opponent_staleness_factor is 0.5). 0 = positions taken as seen.
+    // opponent_staleness_factor is 0.5). 0 = positions taken as seen
+    // (session 12: 0.5 is part of strategies/chain_stay.textproto).
     double staleness_factor = 0.0;
   };
 

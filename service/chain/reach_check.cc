@@ -77,7 +77,7 @@ OpponentReach FirstOpponentReach(const ChainModels& models, const PredictState& 
     const InterceptResult res = models.intercept(look).Estimate(ToInterceptPlayer(o, false), ball);
     int cycles = InterceptResult::kNever;
     if (res.cycles <= look) {
-      cycles = std::max(first, res.cycles - stale);
+      cycles = stale > 0 ? std::max(first, res.cycles - stale) : res.cycles;
     } else if (stale > 0) {
       // Out of reach from where it was seen, but it may be nearer: the
       // first cycle the ball comes within its inflated dash reach.

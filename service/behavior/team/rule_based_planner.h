@@ -111,7 +111,9 @@ struct RuleBasedPlannerOptions {
   // receiver's line to their goal. The point may lie beyond their offside
   // line (only the receiver's position at the kick counts) when the
   // receiver is at least through_pass_onside_margin metres onside. The
-  // other pass points stay onside. 0 = off.
+  // other pass points stay onside. 0 = off: at 15 (session 12,
+  // rules_through), 4 matches conceded 8.25 a match (main beside it: 4.10)
+  // and lost 17.0 passes a match as free balls (main: 11.6).
   double through_pass_max_move = 0.0;
   double through_pass_move_step = 5.0;
   double through_pass_half_angle = 30.0;
