@@ -44,6 +44,7 @@ configMapGenerator:
       - strategies/chain_stay.textproto
       - strategies/chain_stay_clear.textproto
       - strategies/chain_stay_support.textproto
+      - strategies/chain_stay_fast.textproto
       - strategies/rules_goal_angle.textproto
 images:
   - name: ss2d-brain
