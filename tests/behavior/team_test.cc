@@ -781,10 +781,13 @@ TEST_F(PlannerTest, ThroughPassesGoBehindTheirLineOnlyForAnOnsideReceiver) {
     w.opponents.push_back(Player(false, 6, {17.5, -3.0}, 180.0));
     return w;
   };
-  WorldState onside = make(28.5);
-  DecisionContext ctx(onside, models_);
-  const std::optional<OnBallAction> plain = planner_.BestPass(ctx, 3);
-  const std::optional<OnBallAction> ball = deep.BestPass(ctx, 3);
+  // The best pass without and with through balls, forward at `forward_x`.
+  auto best_passes = [&](double forward_x) {
+    const WorldState w = make(forward_x);
+    const DecisionContext ctx(w, models_);
+    return std::make_pair(planner_.BestPass(ctx, 3), deep.BestPass(ctx, 3));
+  };
+  const auto [plain, ball] = best_passes(28.5);
   ASSERT_TRUE(plain.has_value());
   ASSERT_TRUE(ball.has_value());
   EXPECT_EQ(ball->receiver_unum, 9);
@@ -792,10 +795,7 @@ TEST_F(PlannerTest, ThroughPassesGoBehindTheirLineOnlyForAnOnsideReceiver) {
   EXPECT_GT(ball->target.x, 29.5);
   EXPECT_GT(ball->value, plain->value);
   // Within the onside margin of the line he gets the plain pass only.
-  WorldState tight = make(29.5);
-  DecisionContext tight_ctx(tight, models_);
-  const std::optional<OnBallAction> p = planner_.BestPass(tight_ctx, 3);
-  const std::optional<OnBallAction> t = deep.BestPass(tight_ctx, 3);
+  const auto [p, t] = best_passes(29.5);
   ASSERT_TRUE(p.has_value());
   ASSERT_TRUE(t.has_value());
   EXPECT_NEAR(t->target.x, p->target.x, 1e-9);

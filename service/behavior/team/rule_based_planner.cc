@@ -153,6 +153,8 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPass(const DecisionConte
     need_margin = std::min(need_margin, options_.attack_pass_margin);
   }
   std::optional<OnBallAction> best;
+  // One buffer for every receiver's points (no allocation per receiver).
+  std::vector<Vector2D> points;
   for (const PlayerState& t : w.teammates) {
     if (t.unum <= 0 || t.pos_count > options_.max_receiver_pos_count) continue;
     if (t.goalie && t.pos.x < -sp.pitch_length * 0.5 + sp.penalty_area_length + 5.0) continue;
@@ -162,10 +164,9 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPass(const DecisionConte
     const InterceptPlayer receiver = ctx.AsInterceptPlayer(t);
     const Vector2D to_goal = (Vector2D(sp.pitch_length * 0.5, 0.0) - t.pos).WithLength(1.0);
     const size_t onside_points = 4;
-    std::vector<Vector2D> points = {
-        t.pos + t.vel, t.pos + to_goal * options_.lead_dist,
-        t.pos + Vector2D(options_.lead_dist, 0.0),
-        t.pos + Vector2D(0.0, t.pos.y > 0 ? -options_.lead_dist : options_.lead_dist)};
+    points.assign({t.pos + t.vel, t.pos + to_goal * options_.lead_dist,
+                   t.pos + Vector2D(options_.lead_dist, 0.0),
+                   t.pos + Vector2D(0.0, t.pos.y > 0 ? -options_.lead_dist : options_.lead_dist)});
     if (options_.through_pass_max_move > 0.0 && options_.through_pass_move_step > 0.0 &&
         options_.through_pass_angles > 0 &&
         t.pos.x <= w.offside_line_x - options_.through_pass_onside_margin) {
