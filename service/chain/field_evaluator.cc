@@ -39,6 +39,15 @@ bool DefaultFieldEvaluator::CanShootFrom(const PredictState& state, const Vector
   return false;
 }
 
+double DefaultFieldEvaluator::GoalMouthAngle(const Vector2D& from) const {
+  const ServerParam& sp = models_.server();
+  const double goal_x = sp.pitch_length * 0.5;
+  const double half = sp.goal_width * 0.5;
+  const Vector2D a = Vector2D(goal_x, -half) - from;
+  const Vector2D b = Vector2D(goal_x, half) - from;
+  return std::abs(AngleDiff(b.Angle(), a.Angle()));
+}
+
 double DefaultFieldEvaluator::Evaluate(const PredictState& state, const ChainSummary& chain) const {
   const ServerParam& sp = models_.server();
   const Vector2D goal(sp.pitch_length * 0.5, 0.0);
@@ -47,13 +56,16 @@ double DefaultFieldEvaluator::Evaluate(const PredictState& state, const ChainSum
 
   const Vector2D ball = state.ball_pos;
   double value =
-      options_.x_weight * ball.x +
+      options_.x_weight * std::min(ball.x, options_.x_cap) +
       options_.goal_dist_weight * std::max(0.0, options_.goal_dist_range - ball.Dist(goal));
   value -= options_.risk_weight * (1.0 - chain.safety) + time_cost;
 
   const PlayerSnap* holder = state.holder();
   if (holder == nullptr) return value - options_.lost_ball_penalty;
 
+  if (options_.goal_angle_weight != 0.0) {
+    value += options_.goal_angle_weight * GoalMouthAngle(ball);
+  }
   const bool self = holder->unum == state.self_unum;
   if (CanShootFrom(state, holder->pos, self)) {
     value += options_.shootable_bonus + (self ? options_.shootable_self_bonus : 0.0);

@@ -3,7 +3,8 @@
 //
 // DefaultFieldEvaluator is agent2d's SampleFieldEvaluator (ball x +
 // closeness to their goal + a bonus when the holder could shoot from
-// there) with Cyrus-style additions: a danger penalty for opponents near
+// there), optionally with x capped and a term for the goal mouth's angle
+// from the ball, and with Cyrus-style additions: a danger penalty for opponents near
 // the final ball position (table by distance, scaled by field third), a
 // risk penalty from the chain's success probability, and a small time
 // cost. Weights live in Options. Implementations are immutable and
@@ -70,12 +71,27 @@ class DefaultFieldEvaluator : public FieldEvaluator {
     double risk_weight = 40.0;
     // Subtracted per cycle the chain takes (CT: spend_time / 10).
     double time_weight = 0.1;
+    // The ball-x term counts x only up to x_cap (metres; beyond the pitch
+    // = off, HB). agent2d's value ranks the corner of their by-line (52,
+    // 17: 75) above the penalty spot (41.5, 0: 70) and the edge of the box
+    // (34, 9: 53), so a chain held the ball at the by-line (session 12:
+    // 1328 of 2167 decisions within 25 m of their goal were holds at x
+    // 50-55, |y| 15-20) with its forwards 15-20 m behind it.
+    double x_cap = 1e9;
+    // Added goal_angle_weight x the goal mouth's angle (degrees, posts
+    // to posts) seen from the ball, when we hold it: a shot's chance
+    // grows with the angle (the corner of the by-line, 51 / 17: 5 degrees; the
+    // penalty spot: 65; the edge of the box, centre: 45). 0 = off (HB).
+    double goal_angle_weight = 0.0;
   };
 
   explicit DefaultFieldEvaluator(const ChainModels& models);
   DefaultFieldEvaluator(const ChainModels& models, const Options& options);
 
   double Evaluate(const PredictState& state, const ChainSummary& chain) const override;
+
+  // The angle (degrees, 0..180) between their goal posts seen from `from`.
+  double GoalMouthAngle(const Vector2D& from) const;
 
   // agent2d's can_shoot_from for a player at `from` (self or teammate).
   bool CanShootFrom(const PredictState& state, const Vector2D& from, bool self) const;

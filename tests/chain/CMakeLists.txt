@@ -6,6 +6,7 @@ ss2d_test(chain_test
     pass_generator_test.cc
     dribble_generator_test.cc
     shoot_generator_test.cc
+    field_evaluator_test.cc
     hold_clear_cross_test.cc
     action_chain_search_test.cc
   DEPS ss2d_chain
