@@ -45,6 +45,8 @@ configMapGenerator:
       - strategies/chain_stay_clear.textproto
       - strategies/chain_stay_support.textproto
       - strategies/chain_stay_fast.textproto
+      - strategies/chain_central.textproto
+      - strategies/chain_central_shoot.textproto
       - strategies/rules_goal_angle.textproto
 images:
   - name: ss2d-brain
