@@ -47,6 +47,7 @@ configMapGenerator:
       - strategies/chain_stay_fast.textproto
       - strategies/chain_central.textproto
       - strategies/chain_central_shoot.textproto
+      - strategies/chain_central_s02.textproto
       - strategies/rules_goal_angle.textproto
 images:
   - name: ss2d-brain
