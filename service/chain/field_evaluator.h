@@ -4,11 +4,11 @@
 // DefaultFieldEvaluator is agent2d's SampleFieldEvaluator (ball x +
 // closeness to their goal + a bonus when the holder could shoot from
 // there), optionally with x capped and a term for the goal mouth's angle
-// from the ball, and with Cyrus-style additions: a danger penalty for opponents near
-// the final ball position (table by distance, scaled by field third), a
-// risk penalty from the chain's success probability, and a small time
-// cost. Weights live in Options. Implementations are immutable and
-// thread-safe.
+// from the ball, and with Cyrus-style additions: a danger penalty for
+// opponents near the final ball position (table by distance, scaled by
+// field third), a risk penalty from the chain's success probability, and a
+// small time cost. Weights live in Options. Implementations are immutable
+// and thread-safe.
 #ifndef SS2D_SERVICE_CHAIN_FIELD_EVALUATOR_H_
 #define SS2D_SERVICE_CHAIN_FIELD_EVALUATOR_H_
 
@@ -73,15 +73,19 @@ class DefaultFieldEvaluator : public FieldEvaluator {
     double time_weight = 0.1;
     // The ball-x term counts x only up to x_cap (metres; beyond the pitch
     // = off, HB). agent2d's value ranks the corner of their by-line (52,
-    // 17: 75) above the penalty spot (41.5, 0: 70) and the edge of the box
+    // 17: 75) above the penalty spot (41.5, 0: 70.5) and the edge of the box
     // (34, 9: 53), so a chain held the ball at the by-line (session 12:
     // 1328 of 2167 decisions within 25 m of their goal were holds at x
     // 50-55, |y| 15-20) with its forwards 15-20 m behind it.
     double x_cap = 1e9;
     // Added goal_angle_weight x the goal mouth's angle (degrees, posts
     // to posts) seen from the ball, when we hold it: a shot's chance
-    // grows with the angle (the corner of the by-line, 51 / 17: 5 degrees; the
-    // penalty spot: 65; the edge of the box, centre: 45). 0 = off (HB).
+    // grows with the angle (the corner of the by-line, 51 / 17: 5
+    // degrees; the penalty spot: 65; the edge of the box, centre: 46).
+    // 0 = off (HB). Session 13, x_cap 36 and weight 0.5 with chain_stay's
+    // settings (strategies/chain_central.textproto), 15 matches alone:
+    // kicks in their box 96 -> 10 a match, shots 0.2 -> 0.8, conceded
+    // 4.40 (main the same day: 5.88 over 8).
     double goal_angle_weight = 0.0;
   };
 
