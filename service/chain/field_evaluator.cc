@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "service/params/pitch_geometry.h"
+
 namespace ss2d::chain {
 
 DefaultFieldEvaluator::DefaultFieldEvaluator(const ChainModels& models)
@@ -39,15 +41,6 @@ bool DefaultFieldEvaluator::CanShootFrom(const PredictState& state, const Vector
   return false;
 }
 
-double DefaultFieldEvaluator::GoalMouthAngle(const Vector2D& from) const {
-  const ServerParam& sp = models_.server();
-  const double goal_x = sp.pitch_length * 0.5;
-  const double half = sp.goal_width * 0.5;
-  const Vector2D a = Vector2D(goal_x, -half) - from;
-  const Vector2D b = Vector2D(goal_x, half) - from;
-  return std::abs(AngleDiff(b.Angle(), a.Angle()));
-}
-
 double DefaultFieldEvaluator::Evaluate(const PredictState& state, const ChainSummary& chain) const {
   const ServerParam& sp = models_.server();
   const Vector2D goal(sp.pitch_length * 0.5, 0.0);
@@ -64,7 +57,7 @@ double DefaultFieldEvaluator::Evaluate(const PredictState& state, const ChainSum
   if (holder == nullptr) return value - options_.lost_ball_penalty;
 
   if (options_.goal_angle_weight != 0.0) {
-    value += options_.goal_angle_weight * GoalMouthAngle(ball);
+    value += options_.goal_angle_weight * TheirGoalMouthAngle(models_.server(), ball);
   }
   const bool self = holder->unum == state.self_unum;
   if (CanShootFrom(state, holder->pos, self)) {

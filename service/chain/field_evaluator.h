@@ -79,10 +79,10 @@ class DefaultFieldEvaluator : public FieldEvaluator {
     // 50-55, |y| 15-20) with its forwards 15-20 m behind it.
     double x_cap = 1e9;
     // Added goal_angle_weight x the goal mouth's angle (degrees, posts
-    // to posts) seen from the ball, when we hold it: a shot's chance
-    // grows with the angle (the corner of the by-line, 51 / 17: 5
-    // degrees; the penalty spot: 65; the edge of the box, centre: 46).
-    // 0 = off (HB). Session 13, x_cap 36 and weight 0.5 with chain_stay's
+    // to posts: TheirGoalMouthAngle) seen from the ball, when we hold it:
+    // a shot's chance grows with the angle (the corner of the by-line,
+    // 51 / 17: 5 degrees; the penalty spot: 65; the edge of the box,
+    // centre: 46). 0 = off (HB). Session 13, x_cap 36 and weight 0.5 with chain_stay's
     // settings (strategies/chain_central.textproto), 15 matches alone:
     // kicks in their box 96 -> 10 a match, shots 0.2 -> 0.8, conceded
     // 4.40 (main the same day: 5.88 over 8).
@@ -93,9 +93,6 @@ class DefaultFieldEvaluator : public FieldEvaluator {
   DefaultFieldEvaluator(const ChainModels& models, const Options& options);
 
   double Evaluate(const PredictState& state, const ChainSummary& chain) const override;
-
-  // The angle (degrees, 0..180) between their goal posts seen from `from`.
-  double GoalMouthAngle(const Vector2D& from) const;
 
   // agent2d's can_shoot_from for a player at `from` (self or teammate).
   bool CanShootFrom(const PredictState& state, const Vector2D& from, bool self) const;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "service/chain/chain_planner.h"
+#include "service/params/pitch_geometry.h"
 #include "tests/chain/chain_test_util.h"
 
 namespace ss2d::chain {
@@ -36,11 +37,12 @@ class FieldEvaluatorTest : public ::testing::Test {
 };
 
 TEST_F(FieldEvaluatorTest, GoalMouthAngleIsThePostsAngle) {
-  const DefaultFieldEvaluator eval(models_);
-  const double half = models_.server().goal_width * 0.5;
-  EXPECT_NEAR(eval.GoalMouthAngle(Vector2D(41.5, 0)), 2.0 * RadToDeg(std::atan(half / 11.0)), 1e-9);
-  EXPECT_LT(eval.GoalMouthAngle(Vector2D(51, 17)), 6.0);
-  EXPECT_GT(eval.GoalMouthAngle(Vector2D(41.5, 0)), eval.GoalMouthAngle(Vector2D(34, 9)));
+  const ServerParam& sp = models_.server();
+  const double half = sp.goal_width * 0.5;
+  EXPECT_NEAR(TheirGoalMouthAngle(sp, Vector2D(41.5, 0)), 2.0 * RadToDeg(std::atan(half / 11.0)),
+              1e-9);
+  EXPECT_LT(TheirGoalMouthAngle(sp, Vector2D(51, 17)), 6.0);
+  EXPECT_GT(TheirGoalMouthAngle(sp, Vector2D(41.5, 0)), TheirGoalMouthAngle(sp, Vector2D(34, 9)));
 }
 
 TEST_F(FieldEvaluatorTest, CappedXAndTheGoalAngleRankTheBoxAboveTheByLine) {
@@ -53,8 +55,8 @@ TEST_F(FieldEvaluatorTest, CappedXAndTheGoalAngleRankTheBoxAboveTheByLine) {
   EXPECT_GT(HoldingAt(central, spot), HoldingAt(central, edge));
   // Below the cap, x still counts in full.
   EXPECT_NEAR(HoldingAt(central, Vector2D(0, 0)) - HoldingAt(central, Vector2D(-10, 0)),
-              10.0 + 0.5 * (central.GoalMouthAngle(Vector2D(0, 0)) -
-                            central.GoalMouthAngle(Vector2D(-10, 0))),
+              10.0 + 0.5 * (TheirGoalMouthAngle(models_.server(), Vector2D(0, 0)) -
+                            TheirGoalMouthAngle(models_.server(), Vector2D(-10, 0))),
               1e-9);
 }
 

@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "service/params/pitch_geometry.h"
+
 namespace ss2d {
 namespace {
 
@@ -51,10 +53,7 @@ double RuleBasedOnBallPlanner::FieldValue(const Vector2D& p, const ServerParam& 
   const Vector2D goal(sp.pitch_length * 0.5, 0.0);
   double value = p.x + std::max(0.0, 40.0 - p.Dist(goal));
   if (options_.goal_angle_weight > 0.0 && p.x < goal.x) {
-    const double half = sp.goal_width * 0.5;
-    const double a = (Vector2D(goal.x, half) - p).Angle();
-    const double b = (Vector2D(goal.x, -half) - p).Angle();
-    value += options_.goal_angle_weight * std::fabs(AngleDiff(a, b));
+    value += options_.goal_angle_weight * TheirGoalMouthAngle(sp, p);
   }
   return value;
 }
