@@ -48,6 +48,7 @@ configMapGenerator:
       - strategies/chain_central.textproto
       - strategies/chain_central_shoot.textproto
       - strategies/chain_central_s02.textproto
+      - strategies/chain_central_front.textproto
       - strategies/rules_goal_angle.textproto
 images:
   - name: ss2d-brain

@@ -22,7 +22,8 @@ ChainPlanner::ChainPlanner(const ChainModels& models, const ChainConfig& config,
 
 ChainResult ChainPlanner::Plan(const WorldState& world, SearchClock::TimePoint deadline) {
   return search_->Search(
-      PredictState::FromWorld(world, models_, config_.opponents.staleness_factor), deadline);
+      PredictState::FromWorld(world, models_, config_.opponents.StalenessAt(world.ball.pos.x)),
+      deadline);
 }
 
 ChainResult ChainPlanner::Plan(const PredictState& root, const SearchLimits& limits) {

@@ -111,6 +111,21 @@ class SimpleOpponentPredictor : public OpponentPredictor {
     // opponent_staleness_factor is 0.5). 0 = positions taken as seen
     // (session 12: 0.5 is part of strategies/chain_stay.textproto).
     double staleness_factor = 0.0;
+    // With the ball at x >= staleness_front_x (our frame, metres), the
+    // factor is staleness_front_factor instead (< 0 = staleness_factor).
+    // At 0.5 the defenders of their packed box, unseen for 5-15 cycles,
+    // reach every action near it and the chain holds there (session 13:
+    // 289 of chain_central's 1140 holds came from a search with the hold
+    // as its only candidate); at 0.2 everywhere, its passes in our half
+    // were lost more often and it conceded 7.14 a match instead of 4.40.
+    double staleness_front_x = 1e9;
+    double staleness_front_factor = -1.0;
+
+    // The factor FromWorld applies with the ball at `ball_x`.
+    double StalenessAt(double ball_x) const {
+      return ball_x >= staleness_front_x && staleness_front_factor >= 0.0 ? staleness_front_factor
+                                                                          : staleness_factor;
+    }
   };
 
   explicit SimpleOpponentPredictor(const ChainModels& models);

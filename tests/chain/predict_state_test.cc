@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "service/chain/chain_planner.h"
 #include "tests/chain/chain_test_util.h"
 
 namespace ss2d::chain {
@@ -67,6 +68,38 @@ TEST_F(PredictStateTest, PassMovesReceiverAndOpponentsChase) {
   EXPECT_NEAR(b.opponents[0].pos.x, 30.0 - std::min(10 * vmax, 9.0), 1e-9);
   EXPECT_NEAR(b.opponents[1].pos.Dist(Vector2D(20, 30)), 10 * vmax, 1e-9);
   EXPECT_NEAR(b.opponents[2].pos.Dist(Vector2D(-20, 30)), 10 * vmax * 0.3, 1e-9);
+}
+
+TEST_F(PredictStateTest, StalenessNearTheirBoxCanDiffer) {
+  SimpleOpponentPredictor::Options o;
+  o.mode = SimpleOpponentPredictor::Mode::kStay;
+  o.staleness_factor = 0.5;
+  EXPECT_DOUBLE_EQ(o.StalenessAt(30.0), 0.5);  // no front factor: one factor everywhere
+  o.staleness_front_x = 25.0;
+  o.staleness_front_factor = 0.2;
+  EXPECT_DOUBLE_EQ(o.StalenessAt(10.0), 0.5);
+  EXPECT_DOUBLE_EQ(o.StalenessAt(25.0), 0.2);
+  // The planner reads the perceived opponents with the factor of where the
+  // ball is: an opponent unseen for 10 cycles is 5 cycles nearer in our
+  // half, 2 at their box.
+  ChainConfig config;
+  config.opponents = o;
+  ChainPlanner planner(models_, config);
+  for (const double x : {0.0, 30.0}) {
+    WorldState w = KickerWorld(Vector2D(x, 0));
+    AddOpponent(&w, 1, Vector2D(50, 0), 180.0, true);
+    AddOpponent(&w, 4, Vector2D(x + 8.0, 8.0));
+    w.opponents.back().pos_count = 10;
+    const ChainResult r = planner.Plan(w, SearchClock::TimePoint::max());
+    const PredictState& s = r.final_state;
+    int stale = -1;
+    for (int i = 0; i < s.num_opponents; ++i) {
+      if (s.opponents[static_cast<size_t>(i)].unum == 4) {
+        stale = s.opponents[static_cast<size_t>(i)].stale_cycles;
+      }
+    }
+    EXPECT_EQ(stale, x < 25.0 ? 5 : 2) << "ball x " << x;
+  }
 }
 
 }  // namespace
