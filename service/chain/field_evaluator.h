@@ -82,8 +82,9 @@ class DefaultFieldEvaluator : public FieldEvaluator {
     // to posts: TheirGoalMouthAngle) seen from the ball, when we hold it:
     // a shot's chance grows with the angle (the corner of the by-line,
     // 51 / 17: 5 degrees; the penalty spot: 65; the edge of the box,
-    // centre: 46). 0 = off (HB). Session 13, x_cap 36 and weight 0.5 with chain_stay's
-    // settings (strategies/chain_central.textproto), 15 matches alone:
+    // centre: 46). 0 = off (HB). Session 13, x_cap 36 and weight 0.5
+    // with chain_stay's settings (strategies/chain_central.textproto), 15
+    // matches alone:
     // kicks in their box 96 -> 10 a match, shots 0.2 -> 0.8, conceded
     // 4.40 (main the same day: 5.88 over 8).
     double goal_angle_weight = 0.0;

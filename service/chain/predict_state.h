@@ -121,7 +121,8 @@ class SimpleOpponentPredictor : public OpponentPredictor {
     double staleness_front_x = 1e9;
     double staleness_front_factor = -1.0;
 
-    // The factor FromWorld applies with the ball at `ball_x`.
+    // The factor ChainPlanner::Plan passes to FromWorld with the ball at
+    // `ball_x`.
     double StalenessAt(double ball_x) const {
       return ball_x >= staleness_front_x && staleness_front_factor >= 0.0 ? staleness_front_factor
                                                                           : staleness_factor;
