@@ -318,6 +318,43 @@ TEST(DynamicFormationTest, BackLineStepsUpBehindTheBall) {
   }
 }
 
+TEST(DynamicFormationTest, BackFourNarrowsAsTheBallNearsOurGoal) {
+  const MatchParams mp = DefaultParams();
+  const ServerParam& sp = mp.server;
+  const DynamicFormation plain;
+  DynamicFormationOptions o;
+  o.back_narrow_min = 0.5;
+  o.mid_narrow_min = 0.75;
+  const DynamicFormation narrow(o);
+  auto width = [&](const DynamicFormation& f, double bx, std::initializer_list<int> unums) {
+    const WorldState w = PlayOn(2, {-36.0, -6.0}, 0.0, {bx, 0.0});
+    double lo = 1e9, hi = -1e9;
+    for (int u : unums) {
+      const double y = f.Home(u, w, TeamPhase::kDefend, sp).y;
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
+    }
+    return hi - lo;
+  };
+  // Off by default: the same width wherever the ball is.
+  EXPECT_NEAR(width(plain, -40.0, {2, 3, 4, 5}), width(plain, 20.0, {2, 3, 4, 5}), 1e-9);
+  // Unchanged with the ball at or beyond narrow_start_x, halved at narrow_full_x and deeper,
+  // half-way between.
+  const double full = width(plain, 20.0, {2, 3, 4, 5});
+  EXPECT_NEAR(width(narrow, 5.0, {2, 3, 4, 5}), full, 1e-9);
+  EXPECT_NEAR(width(narrow, o.narrow_full_x, {2, 3, 4, 5}), 0.5 * full, 1e-9);
+  EXPECT_NEAR(width(narrow, -45.0, {2, 3, 4, 5}), 0.5 * full, 1e-9);
+  EXPECT_NEAR(width(narrow, 0.5 * o.narrow_full_x, {2, 3, 4, 5}), 0.75 * full, 1e-9);
+  // The midfielders by their own factor; the forwards not at all.
+  EXPECT_NEAR(width(narrow, -40.0, {7, 8}), 0.75 * width(plain, -40.0, {7, 8}), 1e-9);
+  EXPECT_NEAR(width(narrow, -40.0, {9, 11}), width(plain, -40.0, {9, 11}), 1e-9);
+  // The shape still shifts toward a ball out wide.
+  const WorldState wide = PlayOn(2, {-36.0, -6.0}, 0.0, {-40.0, -25.0});
+  EXPECT_LT(narrow.Home(5, wide, TeamPhase::kDefend, sp).y,
+            plain.Home(5, wide, TeamPhase::kDefend, sp).y);
+  EXPECT_LT(narrow.Home(5, wide, TeamPhase::kDefend, sp).y, 5.0);
+}
+
 TEST(DefensiveAssignerTest, NearestFreeDefenderMarksTheMostDangerousOpponent) {
   const MatchParams mp = DefaultParams();
   WorldState w = PlayOn(2, {-36.0, -6.0}, 0.0, {-10.0, 0.0});

@@ -88,8 +88,15 @@ Vector2D DynamicFormation::Home(int unum, const WorldState& w, TeamPhase phase,
   const double share = IsBack(role)                                      ? o.back_x_share
                        : (role == Role::kWing || role == Role::kForward) ? o.front_x_share
                                                                          : o.mid_x_share;
+  double narrow = 1.0;
+  const bool mid = role == Role::kDefensiveMid || role == Role::kMidfielder;
+  if ((IsBack(role) || mid) && o.narrow_start_x > o.narrow_full_x) {
+    const double t =
+        std::clamp((o.narrow_start_x - ball.x) / (o.narrow_start_x - o.narrow_full_x), 0.0, 1.0);
+    narrow = 1.0 - t * (1.0 - (IsBack(role) ? o.back_narrow_min : o.mid_narrow_min));
+  }
   double x = base.x + ball.x * share;
-  double y = base.y + ball.y * o.y_share;
+  double y = base.y * narrow + ball.y * o.y_share;
   if (phase == TeamPhase::kAttack) x += o.attack_shift;
   if (phase == TeamPhase::kDefend) x -= o.defend_shift;
 

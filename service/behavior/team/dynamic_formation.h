@@ -92,6 +92,19 @@ struct DynamicFormationOptions {
   double attack_mid_max_x = 40.0;
   double attack_dm_ahead = -18.0;
   double attack_dm_max_x = 27.0;
+  // Narrowing: the base y of the back four (and of the midfielders 6-8) is
+  // scaled by a factor that is 1 with the ball at x >= narrow_start_x and
+  // back_narrow_min (mid_narrow_min) with the ball at x <= narrow_full_x,
+  // linear between (our frame). helios-base's back four stands 22 m wide
+  // with the ball in our third and 31 m at x -22..-8; ours stood 34-36 m
+  // wide wherever the ball was (session 14, /tmp script over the .rcg),
+  // and with our gk and back four behind helios-base's midfield and
+  // forwards the team conceded 6.75 a match against 2.00 with helios-base's
+  // back four. 1 = off.
+  double back_narrow_min = 1.0;
+  double mid_narrow_min = 1.0;
+  double narrow_start_x = 0.0;
+  double narrow_full_x = -36.0;
 };
 
 class DynamicFormation {
