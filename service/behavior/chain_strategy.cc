@@ -204,7 +204,9 @@ BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
         target = support_.SupportTarget(ctx, home, ball_at);
       }
     } else if (phase == TeamPhase::kDefend) {
-      if (const std::optional<Vector2D> spot = MarkSpot(ctx, phase)) {
+      const std::optional<Vector2D> spot =
+          config_.mark_in_defence ? MarkSpot(ctx, phase) : std::nullopt;
+      if (spot) {
         target = *spot;
         thr = 0.5;
         last_mark_spot_ = spot;

@@ -118,6 +118,13 @@ struct StrategyConfig {
   // chain_stay_clear), 3 matches conceded 7.33 and kept the ball 7.6 kicks
   // a possession (chain_stay: 17.4).
   double chain_pressed_hold_dist = 0.0;
+  // In defence, field players stand at the defensive assigner's mark spots
+  // (`marking`: ProximityAssigner); false: at their formation homes, as
+  // helios-base's players do (Bhv_BasicMove: intercept or the formation
+  // point). Session 14: with our goalie and back four behind helios-base's
+  // midfield and forwards, man marking conceded 6.75 a match over 4 and
+  // the formation homes 4.50.
+  bool mark_in_defence = true;
 };
 
 }  // namespace ss2d

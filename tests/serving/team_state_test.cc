@@ -508,10 +508,12 @@ struct TeamRun {
 
 // The field players 2..11 of team A decide cycle 100 .. 100 + cycles - 1,
 // all at once on their own threads, through SessionRegistry::Attach and
-// Session::Decide, with the "rules" strategy (shared_marking as given).
-TeamRun RunTeam(bool shared_marking, double jitter, int cycles = 1) {
+// Session::Decide, with the "rules" strategy (shared_marking and
+// mark_in_defence as given).
+TeamRun RunTeam(bool shared_marking, double jitter, int cycles = 1, bool mark_in_defence = true) {
   StrategyConfig config;
   config.shared_marking = shared_marking;
+  config.mark_in_defence = mark_in_defence;
   absl::Mutex mu;
   std::map<int, ChainStrategy*> strategies;
   SessionFactories factories;
@@ -549,7 +551,7 @@ TeamRun RunTeam(bool shared_marking, double jitter, int cycles = 1) {
       });
     }
     for (std::thread& t : threads) t.join();
-    if (shared_marking) {
+    if (shared_marking && mark_in_defence) {
       // Everyone who marked this cycle stood where the team's marking says.
       TeamDecisions::MarkingPtr marking =
           registry.FindTeam({"m", "A"})->FindMarking(TeamCycle{cycle, 0});
@@ -573,7 +575,9 @@ TeamRun RunTeam(bool shared_marking, double jitter, int cycles = 1) {
 
 // What player `unum` decides alone, without any team state.
 pb::PlayerCommands AloneDecides(int unum, double jitter) {
-  std::unique_ptr<Strategy> strategy = MakeStrategy("rules");
+  StrategyConfig config;
+  config.mark_in_defence = true;
+  std::unique_ptr<Strategy> strategy = MakeStrategy("rules", config);
   const MatchParams params = DefaultParams();
   return ToProto(strategy->Decide(DefendingWorld(unum, jitter), params, {}, nullptr));
 }
@@ -595,6 +599,24 @@ TEST(SharedMarkingTest, OffLeavesEveryPlayersDecisionAsItWas) {
   }
   EXPECT_EQ(run.counters.marking_computed + run.counters.marking_reused, 0u);
   EXPECT_EQ(run.counters.decisions, 10u);
+}
+
+TEST(SharedMarkingTest, WithoutMarkingInDefenceNobodyMarksOrAssigns) {
+  const TeamRun marking = RunTeam(/*shared_marking=*/true, /*jitter=*/0.0);
+  const TeamRun zonal =
+      RunTeam(/*shared_marking=*/true, /*jitter=*/0.0, /*cycles=*/1, /*mark_in_defence=*/false);
+  ASSERT_EQ(zonal.commands.size(), 10u);
+  EXPECT_GE(Markers(marking), 3);
+  EXPECT_EQ(Markers(zonal), 0);
+  EXPECT_EQ(zonal.counters.marking_computed + zonal.counters.marking_reused, 0u);
+  // The markers now go elsewhere (their formation homes).
+  int moved = 0;
+  for (const auto& [unum, spot] : marking.spots) {
+    if (spot && !MessageDifferencer::Equals(marking.commands.at(unum), zonal.commands.at(unum))) {
+      ++moved;
+    }
+  }
+  EXPECT_GE(moved, 3);
 }
 
 TEST(SharedMarkingTest, OnWithIdenticalWorldsDecidesAsAlone) {
