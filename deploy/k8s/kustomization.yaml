@@ -50,6 +50,7 @@ configMapGenerator:
       - strategies/chain_central_s02.textproto
       - strategies/chain_central_front.textproto
       - strategies/rules_goal_angle.textproto
+      - strategies/rules_man_marking.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain

@@ -123,8 +123,11 @@ struct StrategyConfig {
   // helios-base's players do (Bhv_BasicMove: intercept or the formation
   // point). Session 14: with our goalie and back four behind helios-base's
   // midfield and forwards, man marking conceded 6.75 a match over 4 and
-  // the formation homes 4.50.
-  bool mark_in_defence = true;
+  // the formation homes 4.50; the whole team, with the narrowed formation
+  // and the midfield screen (DynamicFormationOptions), 2.62 a match over 8
+  // against 3.88 with man marking (8, the same day). Off by default since
+  // session 14.
+  bool mark_in_defence = false;
 };
 
 }  // namespace ss2d

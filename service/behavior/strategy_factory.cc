@@ -5,7 +5,22 @@
 
 namespace ss2d {
 
+namespace {
+
+// The defence before session 14: man marking, no narrowing, no midfield
+// screen (the A/B references below were measured with it).
+void ManMarkingDefence(StrategyConfig& config) {
+  config.mark_in_defence = true;
+  config.formation.holding_mid_gap = 0.0;
+  config.formation.mid_gap = 0.0;
+  config.formation.back_narrow_min = 1.0;
+  config.formation.mid_narrow_min = 1.0;
+}
+
+}  // namespace
+
 StrategyConfig ClassicRulesConfig(StrategyConfig config) {
+  ManMarkingDefence(config);
   config.press.block_x = -1e9;          // no dribble-lane block
   config.formation.max_line_gap = 1e9;  // no step-up
   config.tackle.min_probability = 0.8;
@@ -18,6 +33,7 @@ StrategyConfig ClassicRulesConfig(StrategyConfig config) {
 }
 
 StrategyConfig GoalSideMarksConfig(StrategyConfig config) {
+  ManMarkingDefence(config);
   config.marking.ball_side_weight = 0.0;
   config.marking.cover_zones = false;
   return config;

@@ -34,7 +34,9 @@ inline constexpr char kDefaultStrategyName[] = "rules";
 std::unique_ptr<Strategy> MakeStrategy(const std::string& name, const StrategyConfig& config = {});
 std::vector<std::string> StrategyNames();
 
-// `config` with the "rules_classic" parameters.
+// `config` with the "rules_classic" parameters. Both A/B references keep the
+// defence they were measured with: man marking (mark_in_defence), no
+// narrowing and no midfield screen (the defaults before session 14).
 StrategyConfig ClassicRulesConfig(StrategyConfig config);
 // `config` with the "rules_goal_side_marks" marking.
 StrategyConfig GoalSideMarksConfig(StrategyConfig config);

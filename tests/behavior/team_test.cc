@@ -238,14 +238,24 @@ TEST_F(GoalieTest, RunsAtAShotOnGoalEvenWhenADefenderIsNearer) {
 // With holding_mid_gap / mid_gap the midfield screens in front of the back
 // line while they attack from x -26.6 (match 8: the holding midfielder's
 // home was 3.4 m behind the line).
+// The formation before session 14: no midfield screen, no narrowing.
+DynamicFormationOptions OldShape() {
+  DynamicFormationOptions o;
+  o.holding_mid_gap = 0.0;
+  o.mid_gap = 0.0;
+  o.back_narrow_min = 1.0;
+  o.mid_narrow_min = 1.0;
+  return o;
+}
+
 TEST(DynamicFormationTest, MidfieldScreensInFrontOfTheBackLine) {
   const MatchParams mp = DefaultParams();
   const ServerParam& sp = mp.server;
   WorldState w = PlayOn(6, {-40.0, 0.0}, 0.0, {-26.6, -11.1});
-  const DynamicFormation plain;
+  const DynamicFormation plain(OldShape());
   const double line = plain.BackLineX(w, TeamPhase::kDefend);
   EXPECT_LT(plain.Home(6, w, TeamPhase::kDefend, sp).x, line);  // the old shape
-  DynamicFormationOptions o;
+  DynamicFormationOptions o = OldShape();
   o.holding_mid_gap = 4.0;
   o.mid_gap = 7.0;
   const DynamicFormation screen(o);
@@ -321,8 +331,8 @@ TEST(DynamicFormationTest, BackLineStepsUpBehindTheBall) {
 TEST(DynamicFormationTest, BackFourNarrowsAsTheBallNearsOurGoal) {
   const MatchParams mp = DefaultParams();
   const ServerParam& sp = mp.server;
-  const DynamicFormation plain;
-  DynamicFormationOptions o;
+  const DynamicFormation plain(OldShape());
+  DynamicFormationOptions o = OldShape();
   o.back_narrow_min = 0.5;
   o.mid_narrow_min = 0.75;
   const DynamicFormation narrow(o);

@@ -670,7 +670,7 @@ TEST(SharedMarkingTest, StrategyFileSwitchesItOnAtTheNextDecision) {
   // assignment: the new instances get the team state too.
   const std::string text =
       "name: \"rules_team_marks\"\nbase: \"rules\"\n"
-      "params { team { shared_marking: true } }\n";
+      "params { team { shared_marking: true mark_in_defence: true } }\n";
   ParsedStrategyFile parsed;
   std::vector<StrategyFileError> errors;
   ASSERT_TRUE(ParseStrategyText("rules_team_marks.textproto", text, &parsed, &errors));

@@ -69,9 +69,13 @@ struct DynamicFormationOptions {
   // the whole team stood at x -42..-47 in the box): without it the holding
   // midfielder's home fell behind the back line while they attacked (ball
   // x -26.6: DM -45.0, line -41.6) and their receivers stood free between
-  // the lines (match 8). 0 = off.
-  double holding_mid_gap = 0.0;
-  double mid_gap = 0.0;
+  // the lines (match 8). 0 = off. Session 14: 5 and 9 with the narrowing
+  // below and no man marking (StrategyConfig::mark_in_defence) took
+  // helios-base's shots from 6.0 to 3.6 a match and the goals against from
+  // 3.00 to 2.62 (8 matches each; the old defence: 8.2 and 3.88); those
+  // are the defaults since.
+  double holding_mid_gap = 5.0;
+  double mid_gap = 9.0;
   // Attack support: while we attack with the ball at x >= this, the
   // forwards and wingers stand at least level with the ball plus
   // attack_front_ahead (never beyond attack_front_max_x), the midfielders
@@ -100,9 +104,10 @@ struct DynamicFormationOptions {
   // wide wherever the ball was (session 14, /tmp script over the .rcg),
   // and with our gk and back four behind helios-base's midfield and
   // forwards the team conceded 6.75 a match against 2.00 with helios-base's
-  // back four. 1 = off.
-  double back_narrow_min = 1.0;
-  double mid_narrow_min = 1.0;
+  // back four. 1 = off. The narrowed back four without man marking
+  // conceded 3.50 there (4 matches). Default since session 14.
+  double back_narrow_min = 0.55;
+  double mid_narrow_min = 0.7;
   double narrow_start_x = 0.0;
   double narrow_full_x = -36.0;
 };
