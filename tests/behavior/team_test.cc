@@ -235,9 +235,6 @@ TEST_F(GoalieTest, RunsAtAShotOnGoalEvenWhenADefenderIsNearer) {
   EXPECT_FALSE(goalie_.ShotOnGoal(ctx_wide));
 }
 
-// With holding_mid_gap / mid_gap the midfield screens in front of the back
-// line while they attack from x -26.6 (match 8: the holding midfielder's
-// home was 3.4 m behind the line).
 // The formation before session 14: no midfield screen, no narrowing.
 DynamicFormationOptions OldShape() {
   DynamicFormationOptions o;
@@ -248,6 +245,9 @@ DynamicFormationOptions OldShape() {
   return o;
 }
 
+// With holding_mid_gap / mid_gap the midfield screens in front of the back
+// line while they attack from x -26.6 (match 8: the holding midfielder's
+// home was 3.4 m behind the line).
 TEST(DynamicFormationTest, MidfieldScreensInFrontOfTheBackLine) {
   const MatchParams mp = DefaultParams();
   const ServerParam& sp = mp.server;
@@ -346,8 +346,10 @@ TEST(DynamicFormationTest, BackFourNarrowsAsTheBallNearsOurGoal) {
     }
     return hi - lo;
   };
-  // Off by default: the same width wherever the ball is.
+  // Off (1): the same width wherever the ball is. The defaults narrow.
   EXPECT_NEAR(width(plain, -40.0, {2, 3, 4, 5}), width(plain, 20.0, {2, 3, 4, 5}), 1e-9);
+  const DynamicFormation defaults;
+  EXPECT_LT(width(defaults, -40.0, {2, 3, 4, 5}), 0.6 * width(defaults, 20.0, {2, 3, 4, 5}));
   // Unchanged with the ball at or beyond narrow_start_x, halved at narrow_full_x and deeper,
   // half-way between.
   const double full = width(plain, 20.0, {2, 3, 4, 5});

@@ -100,7 +100,7 @@ struct DynamicFormationOptions {
   // scaled by a factor that is 1 with the ball at x >= narrow_start_x and
   // back_narrow_min (mid_narrow_min) with the ball at x <= narrow_full_x,
   // linear between (our frame). helios-base's back four stands 22 m wide
-  // with the ball in our third and 31 m at x -22..-8; ours stood 34-36 m
+  // with the ball at x < -37.5 and 31 m at x -22..-8; ours stood 34-36 m
   // wide wherever the ball was (session 14, /tmp script over the .rcg),
   // and with our gk and back four behind helios-base's midfield and
   // forwards the team conceded 6.75 a match against 2.00 with helios-base's
