@@ -22,7 +22,7 @@ ChainStrategy::ChainStrategy(const StrategyConfig& config, std::unique_ptr<OnBal
     : config_(config),
       name_(planner ? "chain" : "rules"),
       planner_(std::move(planner)),
-      rules_(config.rules),
+      rules_(config.rules, StaminaPolicy(config.stamina)),
       formation_(config.formation),
       set_play_(config.set_play),
       stamina_(config.stamina),

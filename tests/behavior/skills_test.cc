@@ -370,6 +370,40 @@ TEST_F(SkillsTest, StaminaNeverCrossesTheRecoveryThreshold) {
             mp_.Type(0).stamina_inc_max + 1e-9);
 }
 
+TEST_F(SkillsTest, PlannedRunSharesWhatIsAboveTheFloor) {
+  StaminaPolicy policy;
+  const ServerParam& sp = mp_.server;
+  const PlayerType& type = mp_.Type(0);
+  const double floor = sp.recover_dec_thr * sp.stamina_max + policy.options().reserve;
+  SelfState self;
+  self.stamina = sp.stamina_max;
+  EXPECT_DOUBLE_EQ(policy.PlannedRunPower(self, type, sp, 8), sp.max_dash_power);
+  // 400 above the floor over 8 dashes: 50 each, plus what comes back.
+  self.stamina = floor + 400.0;
+  const double p = policy.PlannedRunPower(self, type, sp, 8);
+  EXPECT_NEAR(p, 50.0 + self.recovery * type.stamina_inc_max, 1e-9);
+  // Eight such dashes, each followed by the server's recovery, end above
+  // the floor (rcssserver: the dash, then updateStamina).
+  double stamina = self.stamina;
+  for (int i = 0; i < 8; ++i) {
+    stamina -= p;
+    EXPECT_GE(stamina, sp.recover_dec_thr * sp.stamina_max);
+    stamina = std::min(sp.stamina_max, stamina + self.recovery * type.stamina_inc_max);
+  }
+  EXPECT_GE(stamina, floor - 1e-6);
+  // The half's capacity spent: nothing comes back, so nothing is added,
+  // and a normal run at the floor stops.
+  self.stamina_capacity = 0.0;
+  EXPECT_NEAR(policy.PlannedRunPower(self, type, sp, 8), 50.0, 1e-9);
+  self.stamina = floor;
+  EXPECT_DOUBLE_EQ(policy.LimitDashPower(self, type, sp, 100.0, RunUrgency::kCritical), 0.0);
+  // Without a capacity (stamina_capacity < 0) the capacity left is ignored.
+  ServerParam unlimited = sp;
+  unlimited.stamina_capacity = -1.0;
+  EXPECT_NEAR(policy.LimitDashPower(self, type, unlimited, 100.0, RunUrgency::kCritical),
+              self.recovery * type.stamina_inc_max, 1e-9);
+}
+
 TEST_F(SkillsTest, ViewKeepsTheBallInSightAndNarrowsNearIt) {
   WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {-3.0, 4.0});
   w.ball.pos_count = 2;

@@ -784,6 +784,26 @@ TEST_F(PlannerTest, GoalAngleWeightPrefersTheBoxToTheByLine) {
       << cut->target.y << ")";
 }
 
+TEST_F(PlannerTest, ATiredHolderPlansTheDribbleHeCanRun) {
+  // Free in midfield, the same holder fresh and just above the stamina
+  // floor: tired, the dribble dashes at less than full power, so its trap
+  // point is nearer, and its dashes leave stamina above the floor.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+  w.opponents.push_back(Player(false, 1, {51.5, 0.0}));
+  const ServerParam& sp = mp_.server;
+  const std::optional<OnBallAction> fresh = planner_.BestDribble(DecisionContext(w, models_));
+  ASSERT_TRUE(fresh.has_value());
+  EXPECT_DOUBLE_EQ(fresh->dash_power, sp.max_dash_power);
+  const double floor = sp.recover_dec_thr * sp.stamina_max + StaminaOptions().reserve;
+  w.self.stamina = floor + 100.0;
+  const std::optional<OnBallAction> tired = planner_.BestDribble(DecisionContext(w, models_));
+  ASSERT_TRUE(tired.has_value());
+  EXPECT_LT(tired->dash_power, sp.max_dash_power - 1.0);
+  EXPECT_LT(tired->target.Dist(w.ball.pos), fresh->target.Dist(w.ball.pos) - 1.0);
+  const double rec = w.self.recovery * mp_.Type(w.self.type_id).stamina_inc_max;
+  EXPECT_GE(w.self.stamina - tired->dashes * (tired->dash_power - rec), floor - 1e-6);
+}
+
 TEST_F(PlannerTest, AttackPassMarginOnlyBeyondItsLine) {
   // The same lane slid along, at their by-line and at midfield: with
   // attack_pass_min_x 36 and margin 0 every pass found before is still

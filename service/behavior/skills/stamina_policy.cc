@@ -4,15 +4,33 @@
 
 namespace ss2d {
 
+double StaminaPolicy::Recoverable(const SelfState& self, const PlayerType& type,
+                                  const ServerParam& sp) {
+  // rcssserver adds recovery * stamina_inc_max, but no more than the half's
+  // capacity left when there is one (stamina_capacity >= 0).
+  double inc = self.recovery * type.stamina_inc_max;
+  if (sp.stamina_capacity >= 0.0) inc = std::min(inc, self.stamina_capacity);
+  return std::max(0.0, inc);
+}
+
+double StaminaPolicy::Floor(const ServerParam& sp) const {
+  return sp.recover_dec_thr * sp.stamina_max + options_.reserve;
+}
+
+double StaminaPolicy::PlannedRunPower(const SelfState& self, const PlayerType& type,
+                                      const ServerParam& sp, int dashes) const {
+  const double above = std::max(0.0, self.stamina - Floor(sp));
+  const double share = above / std::max(1, dashes);
+  return std::clamp(share + Recoverable(self, type, sp), 0.0, sp.max_dash_power);
+}
+
 double StaminaPolicy::LimitDashPower(const SelfState& self, const PlayerType& type,
                                      const ServerParam& sp, double wanted,
                                      RunUrgency urgency) const {
   double power = std::clamp(wanted, 0.0, sp.max_dash_power);
-  // What comes back each cycle: a dash of this power keeps stamina level.
-  const double recoverable = std::max(0.0, self.recovery * type.stamina_inc_max);
-  const double floor = sp.recover_dec_thr * sp.stamina_max + options_.reserve;
+  const double recoverable = Recoverable(self, type, sp);
   // Never cross the recovery-loss threshold.
-  power = std::min(power, std::max(0.0, self.stamina - floor) + recoverable);
+  power = std::min(power, std::max(0.0, self.stamina - Floor(sp)) + recoverable);
   switch (urgency) {
     case RunUrgency::kCritical:
       break;

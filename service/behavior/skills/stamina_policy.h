@@ -5,8 +5,10 @@
 // stamina <= recover_dec_thr * stamina_max (2400 of 8000); recovery never
 // comes back. So no dash may take stamina below that threshold plus a
 // reserve. Below `tired_share` of stamina_max a non-urgent run is limited
-// to what recovers each cycle (recovery * stamina_inc_max), so stamina no
-// longer falls; a player far from play recovers (walks) when not fresh.
+// to what recovers each cycle (recovery * stamina_inc_max, and no more than
+// the half's remaining stamina_capacity), so stamina no longer falls; a
+// player far from play recovers (walks) when not fresh. A run of several
+// planned dashes (a dribble) shares what is above the floor among them.
 // Pure functions of the inputs; thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_SKILLS_STAMINA_POLICY_H_
 #define SS2D_SERVICE_BEHAVIOR_SKILLS_STAMINA_POLICY_H_
@@ -43,10 +45,20 @@ class StaminaPolicy {
   // The dash power to use instead of `wanted` (>= 0).
   double LimitDashPower(const SelfState& self, const PlayerType& type, const ServerParam& sp,
                         double wanted, RunUrgency urgency) const;
+  // The power each of `dashes` dashes in a row can use (<= max_dash_power)
+  // and leave stamina above the floor after the last one: a critical run
+  // planned ahead, whose every dash must be the one the plan simulated.
+  double PlannedRunPower(const SelfState& self, const PlayerType& type, const ServerParam& sp,
+                         int dashes) const;
 
   const StaminaOptions& options() const { return options_; }
 
  private:
+  // What comes back next cycle: a dash of this power keeps stamina level.
+  static double Recoverable(const SelfState& self, const PlayerType& type, const ServerParam& sp);
+  // Stamina every dash must leave: the recovery-loss threshold + reserve.
+  double Floor(const ServerParam& sp) const;
+
   StaminaOptions options_;
 };
 

@@ -6,8 +6,8 @@ namespace ss2d {
 
 ChainOnBallPlanner::ChainOnBallPlanner(const chain::ChainConfig& config,
                                        const RuleBasedPlannerOptions& rules,
-                                       double pressed_hold_dist)
-    : config_(config), rules_(rules), pressed_hold_dist_(pressed_hold_dist) {}
+                                       double pressed_hold_dist, const StaminaPolicy& stamina)
+    : config_(config), rules_(rules, stamina), pressed_hold_dist_(pressed_hold_dist) {}
 
 OnBallAction ChainOnBallPlanner::Translate(const chain::CooperativeAction& a) {
   OnBallAction out;
@@ -69,8 +69,8 @@ OnBallAction ChainOnBallPlanner::Plan(const DecisionContext& ctx, const OnBallRe
 
 std::unique_ptr<OnBallPlanner> MakeChainOnBallPlanner(const StrategyConfig& config) {
   const chain::ChainConfig chain_config = config.chain ? *config.chain : chain::ChainConfig{};
-  return std::make_unique<ChainOnBallPlanner>(chain_config, config.rules,
-                                              config.chain_pressed_hold_dist);
+  return std::make_unique<ChainOnBallPlanner>(
+      chain_config, config.rules, config.chain_pressed_hold_dist, StaminaPolicy(config.stamina));
 }
 
 }  // namespace ss2d

@@ -25,7 +25,8 @@ namespace ss2d {
 class ChainOnBallPlanner : public OnBallPlanner {
  public:
   ChainOnBallPlanner(const chain::ChainConfig& config, const RuleBasedPlannerOptions& rules,
-                     double pressed_hold_dist = 0.0);
+                     double pressed_hold_dist = 0.0,
+                     const StaminaPolicy& stamina = StaminaPolicy());
 
   const char* name() const override { return "chain"; }
   OnBallAction Plan(const DecisionContext& ctx, const OnBallRequest& request) override;

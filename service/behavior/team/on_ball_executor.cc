@@ -45,6 +45,7 @@ OnBallExecution OnBallExecutor::Execute(const DecisionContext& ctx, const OnBall
     plan.dash_dir = action.dash_dir;
     plan.turns = action.turns;
     plan.dashes = action.dashes;
+    plan.dash_power = action.dash_power;
     plan.trap_point = action.target;
     dribble_.Start(plan, w.cycle);
   }

@@ -30,6 +30,8 @@ struct OnBallAction {
   double dash_dir = 0.0;
   int turns = 0;
   int dashes = 0;
+  // Dribble: the power of every dash, as the planner simulated them.
+  double dash_power = 100.0;
   // The planner's value of the action (for logs and tests).
   double value = 0.0;
   // Search effort (chain planner), for DecisionStats.

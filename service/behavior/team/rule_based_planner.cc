@@ -248,12 +248,13 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestDribble(const DecisionCo
       turns = 1;
     }
     for (int n = options_.dribble_max_dash; n >= options_.dribble_min_dash; --n) {
+      const double power = stamina_.PlannedRunPower(w.self, type, sp, n);
       BodyKinematics b = ctx.SelfBody();
       b = model.Step(b);  // the kick cycle
       if (turns > 0)
         b = model.StepTurn(b, model.MomentForTurn(AngleDiff(dash_dir, b.body), b.vel.Length()));
       const double dir_rel = model.NormalizeDashDir(AngleDiff(dash_dir, b.body));
-      for (int i = 0; i < n; ++i) b = model.StepDash(b, sp.max_dash_power, dir_rel, w.self.effort);
+      for (int i = 0; i < n; ++i) b = model.StepDash(b, power, dir_rel, w.self.effort);
       const Vector2D trap = b.pos + Vector2D::Polar(trap_r, dash_dir);
       if (std::fabs(trap.x) > half_l || std::fabs(trap.y) > half_w) continue;
       const int total = 1 + turns + n;
@@ -274,6 +275,7 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestDribble(const DecisionCo
       a.dash_dir = dash_dir;
       a.turns = turns;
       a.dashes = n;
+      a.dash_power = power;
       a.value = FieldValue(trap, sp);
       if (!best || a.value > best->value) best = a;
       break;  // the longest safe dribble of this direction

@@ -5,7 +5,8 @@
 // the best safe pass (direct, leading, or -- through_pass_* -- into the space
 // ahead of an onside receiver; receiver's intercept before every
 // opponent's by `pass_margin` cycles, from the physics InterceptEstimator)
-// or forward dribble, whichever gains more by a simple field value; else
+// or forward dribble (dashes at the power the StaminaPolicy leaves for
+// them), whichever gains more by a simple field value; else
 // hold when nobody presses; else clear: toward a teammate who reaches the
 // ball first when there is one, else away from the opponents. Pressed (an
 // opponent about to reach the ball), every kick is a single kick. All
@@ -16,6 +17,7 @@
 
 #include <optional>
 
+#include "service/behavior/skills/stamina_policy.h"
 #include "service/behavior/team/on_ball_planner.h"
 
 namespace ss2d {
@@ -123,8 +125,11 @@ struct RuleBasedPlannerOptions {
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
  public:
-  explicit RuleBasedOnBallPlanner(const RuleBasedPlannerOptions& options = {})
-      : options_(options) {}
+  // `stamina` sets each dribble's dash power: a tired holder plans (and
+  // runs) slower dribbles rather than dash below the stamina floor.
+  explicit RuleBasedOnBallPlanner(const RuleBasedPlannerOptions& options = {},
+                                  const StaminaPolicy& stamina = StaminaPolicy())
+      : options_(options), stamina_(stamina) {}
 
   const char* name() const override { return "rules"; }
   OnBallAction Plan(const DecisionContext& ctx, const OnBallRequest& request) override;
@@ -156,6 +161,7 @@ class RuleBasedOnBallPlanner : public OnBallPlanner {
   int TeammateReach(const DecisionContext& ctx, const Vector2D& vel) const;
 
   RuleBasedPlannerOptions options_;
+  StaminaPolicy stamina_;
 };
 
 }  // namespace ss2d
