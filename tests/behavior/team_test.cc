@@ -650,6 +650,30 @@ TEST_F(PlannerTest, KicksOnceWhenAnOpponentIsAtTheBall) {
   }
 }
 
+TEST_F(PlannerTest, AClearOutOfPlayCountsAsTheirs) {
+  // Pressed near the touch line in their half, opponents spread in front:
+  // no opponent reaches a ball kicked out, so without clear_out_cycles the
+  // clear goes out (their kick-in or goal kick); with it the clear stays in.
+  WorldState w = PlayOn(11, {30.0, -30.0}, 0.0, {30.6, -30.0});
+  w.opponents.push_back(Player(false, 2, {31.5, -28.8}, 180.0));
+  w.opponents.push_back(Player(false, 3, {42.0, -20.0}));
+  w.opponents.push_back(Player(false, 4, {40.0, -8.0}));
+  w.opponents.push_back(Player(false, 5, {36.0, 2.0}));
+  w.opponents.push_back(Player(false, 6, {22.0, -12.0}));
+  DecisionContext ctx(w, models_);
+  const ServerParam& sp = mp_.server;
+  const auto is_out = [&](const Vector2D& p) {
+    return std::fabs(p.y) > sp.pitch_width * 0.5 || p.x > sp.pitch_length * 0.5;
+  };
+  const OnBallAction old_clear = planner_.Clear(ctx, 1);
+  EXPECT_TRUE(is_out(old_clear.target))
+      << "(" << old_clear.target.x << " " << old_clear.target.y << ")";
+  RuleBasedPlannerOptions in_play;
+  in_play.clear_out_cycles = 4;
+  const OnBallAction clear = RuleBasedOnBallPlanner(in_play).Clear(ctx, 1);
+  EXPECT_FALSE(is_out(clear.target)) << "(" << clear.target.x << " " << clear.target.y << ")";
+}
+
 TEST_F(PlannerTest, ClearsTowardATeammateWhoGetsThereFirst) {
   // Nothing to pass to within pass_max_dist; a teammate far up the left,
   // an opponent far up the middle.

@@ -298,10 +298,14 @@ OnBallAction RuleBasedOnBallPlanner::Clear(const DecisionContext& ctx, int max_k
     for (const double speed : speeds) {
       if (speed <= 0.0) continue;
       const Vector2D vel = Vector2D::Polar(speed, off);
-      const int opp = OpponentReach(ctx, vel);
+      int opp = OpponentReach(ctx, vel);
       const Vector2D land = ctx.models().ball().FuturePos(w.ball.pos, vel, 30);
       // Out over the touch line is fine only when nothing else is.
-      const bool out = std::fabs(land.y) > ctx.sp().pitch_width * 0.5;
+      bool out = std::fabs(land.y) > ctx.sp().pitch_width * 0.5;
+      if (options_.clear_out_cycles > 0) {
+        out = out || land.x > ctx.sp().pitch_length * 0.5;
+        if (out) opp = std::min(opp, options_.clear_out_cycles);
+      }
       double score = std::min(opp, 30) + 5.0 * std::cos(DegToRad(off)) - (out ? 5.0 : 0.0);
       if (options_.clear_teammate_first_bonus > 0.0 && !out && TeammateReach(ctx, vel) < opp) {
         score += options_.clear_teammate_first_bonus;

@@ -89,6 +89,14 @@ struct RuleBasedPlannerOptions {
   double pass_fast_end_speed = 0.0;
   // Clear: directions this far apart (degrees, at least 1).
   double clear_angle_step = 15.0;
+  // Clear: a ball out of play within 30 cycles (over a touch line or, when
+  // this is on, their goal line) scores as if the fastest opponent reached
+  // it in this many cycles -- the restart is theirs. 0 = off: only the
+  // touch line counts as out, and an out ball, which no opponent reaches,
+  // scores the full 30 less 5, above nearly every clear that stays in
+  // (session 15: 4.2 kick-ins and 3.4 goal kicks a match for helios-base
+  // came from our clears).
+  int clear_out_cycles = 0;
   // Passes from a ball at x >= attack_pass_min_x need only
   // attack_pass_margin cycles (when that is less than the margin above):
   // at their by-line a lost ball is far from our goal, and holding there
