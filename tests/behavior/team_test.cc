@@ -650,6 +650,34 @@ TEST_F(PlannerTest, KicksOnceWhenAnOpponentIsAtTheBall) {
   }
 }
 
+TEST_F(PlannerTest, PressedWithNoForwardDribbleTheEscapeTurnsAway) {
+  // Midfield, standing, boxed in from the front and both sides, free
+  // behind: no forward dribble is safe; with escapes on, the dribble goes
+  // away from their goal, and only when pressed.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+  w.self.vel = Vector2D(0.0, 0.0);
+  for (const Vector2D& p : {Vector2D(3.5, 0.0), Vector2D(3.0, 3.5), Vector2D(3.0, -3.5),
+                            Vector2D(0.5, 5.0), Vector2D(0.5, -5.0)}) {
+    w.opponents.push_back(Player(false, static_cast<int>(w.opponents.size()) + 2, p, 180.0));
+  }
+  DecisionContext ctx(w, models_);
+  EXPECT_FALSE(planner_.BestDribble(ctx).has_value());
+  RuleBasedPlannerOptions escape;
+  escape.escape_dribble_min_x = -60.0;
+  RuleBasedOnBallPlanner escaping(escape);
+  const std::optional<OnBallAction> away = escaping.BestDribble(ctx);
+  ASSERT_TRUE(away.has_value());
+  EXPECT_GT(std::fabs(AngleDiff(away->dash_dir, 0.0)), 90.0) << away->dash_dir;
+  EXPECT_LT(away->target.x, w.ball.pos.x);
+  EXPECT_EQ(escaping.Plan(ctx, {}).kind, OnBallAction::Kind::kDribble);
+  // Not pressed (everyone 3 m farther off): no escape, whatever else.
+  for (PlayerState& o : w.opponents) o.pos = o.pos + o.pos.WithLength(3.0);
+  DecisionContext calm(w, models_);
+  if (const std::optional<OnBallAction> d = escaping.BestDribble(calm)) {
+    EXPECT_LT(std::fabs(AngleDiff(d->dash_dir, 0.0)), 90.0) << d->dash_dir;
+  }
+}
+
 TEST_F(PlannerTest, AClearOutOfPlayCountsAsTheirs) {
   // Pressed near the touch line in their half, opponents spread in front:
   // no opponent reaches a ball kicked out, so without clear_out_cycles the

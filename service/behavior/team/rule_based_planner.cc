@@ -16,7 +16,11 @@ constexpr int kNever = InterceptResult::kNever;
 // (KickPlanner tests: 2-3 kicks reach ball_speed_max minus noise).
 constexpr double kMultiKickSpeedShare = 0.95;
 // Dribble direction offsets from the goal direction (degrees).
-constexpr std::array<double, 7> kDribbleOffsets = {0.0, -25.0, 25.0, -50.0, 50.0, -80.0, 80.0};
+// The first kForwardDribbles are forward; the rest are escapes
+// (RuleBasedPlannerOptions::escape_dribble_min_x).
+constexpr std::array<double, 12> kDribbleOffsets = {0.0,  -25.0,  25.0,  -50.0,  50.0,  -80.0,
+                                                    80.0, -110.0, 110.0, -145.0, 145.0, 180.0};
+constexpr size_t kForwardDribbles = 7;
 // A dribble needs no turn when its direction is this close to the body.
 constexpr double kDribbleNoTurnAngle = 12.0;
 
@@ -237,7 +241,17 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestDribble(const DecisionCo
   const double half_l = sp.pitch_length * 0.5 - 1.0;
   const double half_w = sp.pitch_width * 0.5 - 1.0;
   std::optional<OnBallAction> best;
-  for (double off : kDribbleOffsets) {
+  // Escapes replace the clear: only when pressed (see Plan).
+  const PlayerState* presser = ctx.NearestOpponent(w.ball.pos);
+  const bool pressed =
+      presser != nullptr && presser->pos.Dist(w.ball.pos) <= options_.hold_safe_dist;
+  const size_t directions = pressed && w.ball.pos.x >= options_.escape_dribble_min_x
+                                ? kDribbleOffsets.size()
+                                : kForwardDribbles;
+  for (size_t oi = 0; oi < directions; ++oi) {
+    // Escapes only when no forward dribble is safe.
+    if (oi == kForwardDribbles && best) break;
+    const double off = kDribbleOffsets[oi];
     const double dash_dir = NormalizeAngle(goal_dir + off);
     const double diff = AngleDiff(dash_dir, w.self.body);
     int turns = 0;

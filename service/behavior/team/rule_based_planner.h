@@ -53,6 +53,14 @@ struct RuleBasedPlannerOptions {
   int dribble_max_dash = 8;
   double dribble_trap_factor = 0.3;
   int dribble_margin = 1;
+  // Escape dribbles: with the ball at x >= this, an opponent within
+  // hold_safe_dist of it and no forward dribble safe, also try dribbling
+  // away from the goal direction (+-110, +-145 and 180 degrees off it)
+  // before passing up the dribble: pressed in
+  // midfield with nothing safe, the rules cleared the ball (session 15:
+  // 77 clear decisions a match, 58 with an opponent within 5 m; 31 of
+  // our 55 possessions a match ended in a clear). Beyond the pitch = off.
+  double escape_dribble_min_x = 60.0;
   // Field value: x progress plus closeness to the goal; a pass must beat
   // a dribble by this (metres of value) -- dribbles keep the ball.
   double pass_over_dribble = 2.0;
