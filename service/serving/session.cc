@@ -143,6 +143,15 @@ absl::StatusOr<bool> Session::SyncStrategyLocked(bool force) {
   strategy_->SetTeam(team());
   // The old definition is released here unless another session holds it.
   definition_ = std::move(resolved.definition);
+  if (resolved.via == "default" && !hello_.strategy().empty() &&
+      hello_.strategy() != definition_->name) {
+    // Said once per change: a misspelt name or a rejected file would
+    // otherwise pass for the strategy it names.
+    std::fprintf(stderr,
+                 "ss2d-brain: session %s asked for strategy '%s', which is not loaded; "
+                 "playing '%s'\n",
+                 id_.c_str(), hello_.strategy().c_str(), definition_->name.c_str());
+  }
   SetInfo(hello_, definition_->name, std::move(resolved.via));
   return true;
 }

@@ -205,6 +205,21 @@ TEST_F(SessionSwapTest, SwapTakesEffectAtTheNextDecision) {
   EXPECT_EQ(DecideWith(*session, owner, 7), "b");
 }
 
+TEST_F(SessionSwapTest, AnUnknownHelloNamePlaysTheDefaultAndSaysSo) {
+  ::testing::internal::CaptureStderr();
+  std::unique_ptr<Session> session = NewSession(9, "no_such_strategy");
+  const std::string said = ::testing::internal::GetCapturedStderr();
+  ASSERT_NE(session, nullptr);
+  EXPECT_EQ(session->strategy_via(), "default");
+  EXPECT_NE(said.find("asked for strategy 'no_such_strategy', which is not loaded"),
+            std::string::npos)
+      << said;
+  // A known name says nothing.
+  ::testing::internal::CaptureStderr();
+  std::unique_ptr<Session> known = NewSession(8, "b");
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
+
 TEST_F(SessionSwapTest, InFlightDecisionKeepsItsStrategy) {
   std::unique_ptr<Session> session = NewSession(5);
   const uint64_t owner = session->Attach();
