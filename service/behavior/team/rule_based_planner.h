@@ -6,7 +6,8 @@
 // ahead of an onside receiver; receiver's intercept before every
 // opponent's by `pass_margin` cycles, from the physics InterceptEstimator)
 // or forward dribble (dashes at the power the StaminaPolicy leaves for
-// them), whichever gains more by a simple field value; else
+// them; pressed, optionally a dribble away -- escape_dribble_min_x),
+// whichever gains more by a simple field value; else
 // hold when nobody presses; else clear: toward a teammate who reaches the
 // ball first when there is one, else away from the opponents. Pressed (an
 // opponent about to reach the ball), every kick is a single kick. All
@@ -56,10 +57,10 @@ struct RuleBasedPlannerOptions {
   // Escape dribbles: with the ball at x >= this, an opponent within
   // hold_safe_dist of it and no forward dribble safe, also try dribbling
   // away from the goal direction (+-110, +-145 and 180 degrees off it)
-  // before passing up the dribble: pressed in
-  // midfield with nothing safe, the rules cleared the ball (session 15:
-  // 77 clear decisions a match, 58 with an opponent within 5 m; 31 of
-  // our 55 possessions a match ended in a clear). Beyond the pitch = off.
+  // before passing up the dribble: pressed with nothing safe, the rules
+  // clear the ball (session 15: 82 clear decisions a match, 33 of them with
+  // an opponent within 1 m; 31 of our 55 possessions a match ended in a
+  // clear). Beyond the pitch = off.
   double escape_dribble_min_x = 60.0;
   // Field value: x progress plus closeness to the goal; a pass must beat
   // a dribble by this (metres of value) -- dribbles keep the ball.
@@ -102,8 +103,8 @@ struct RuleBasedPlannerOptions {
   // it in this many cycles -- the restart is theirs. 0 = off: only the
   // touch line counts as out, and an out ball, which no opponent reaches,
   // scores the full 30 less 5, above nearly every clear that stays in
-  // (session 15: 4.2 kick-ins and 3.4 goal kicks a match for helios-base
-  // came from our clears).
+  // (session 15, 24 matches: 4.2 kick-ins and 2.9 goal kicks a match for
+  // helios-base came from our clears).
   int clear_out_cycles = 0;
   // Passes from a ball at x >= attack_pass_min_x need only
   // attack_pass_margin cycles (when that is less than the margin above):
