@@ -242,12 +242,13 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestDribble(const DecisionCo
   const double half_w = sp.pitch_width * 0.5 - 1.0;
   std::optional<OnBallAction> best;
   // Escapes replace the clear: only when pressed (see Plan).
-  const PlayerState* presser = ctx.NearestOpponent(w.ball.pos);
-  const bool pressed =
-      presser != nullptr && presser->pos.Dist(w.ball.pos) <= options_.hold_safe_dist;
-  const size_t directions = pressed && w.ball.pos.x >= options_.escape_dribble_min_x
-                                ? kDribbleOffsets.size()
-                                : kForwardDribbles;
+  size_t directions = kForwardDribbles;
+  if (w.ball.pos.x >= options_.escape_dribble_min_x) {
+    const PlayerState* presser = ctx.NearestOpponent(w.ball.pos);
+    if (presser != nullptr && presser->pos.Dist(w.ball.pos) <= options_.hold_safe_dist) {
+      directions = kDribbleOffsets.size();
+    }
+  }
   for (size_t oi = 0; oi < directions; ++oi) {
     // Escapes only when no forward dribble is safe.
     if (oi == kForwardDribbles && best) break;
