@@ -367,6 +367,56 @@ TEST(DynamicFormationTest, BackFourNarrowsAsTheBallNearsOurGoal) {
   EXPECT_LT(narrow.Home(5, wide, TeamPhase::kDefend, sp).y, 5.0);
 }
 
+// Each line's base x is an option: raising it raises that line's home by as
+// much wherever no other rule (onside, the screen, the pitch) binds, and
+// leaves the other lines where they were.
+TEST(DynamicFormationTest, EachLineStandsWhereItsBaseSays) {
+  const MatchParams mp = DefaultParams();
+  const ServerParam& sp = mp.server;
+  DynamicFormationOptions no_screen;
+  no_screen.holding_mid_gap = 0.0;
+  no_screen.mid_gap = 0.0;
+  const DynamicFormation plain(no_screen);
+  const DynamicFormation plain_screen;
+  for (double bx : {-10.0, 0.0, 15.0}) {
+    WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {bx, 3.0});
+    w.offside_line_x = 50.0;
+    for (TeamPhase phase : {TeamPhase::kAttack, TeamPhase::kContested, TeamPhase::kDefend}) {
+      DynamicFormationOptions o = no_screen;
+      o.mid_base_x += 6.0;
+      o.wing_base_x += 8.0;
+      o.forward_base_x += 8.0;
+      const DynamicFormation up(o);
+      for (int u : {7, 8}) {
+        EXPECT_NEAR(up.Home(u, w, phase, sp).x, plain.Home(u, w, phase, sp).x + 6.0, 1e-9)
+            << u << " ball " << bx;
+      }
+      for (int u : {9, 10, 11}) {
+        EXPECT_NEAR(up.Home(u, w, phase, sp).x, plain.Home(u, w, phase, sp).x + 8.0, 1e-9)
+            << u << " ball " << bx;
+      }
+      for (int u : {1, 2, 3, 4, 5, 6}) {
+        EXPECT_DOUBLE_EQ(up.Home(u, w, phase, sp).x, plain.Home(u, w, phase, sp).x) << u;
+      }
+      // The back line moves with its base; the screen in front moves with it.
+      DynamicFormationOptions b;
+      b.back_line_base_x += 10.0;
+      b.holding_mid_base_x += 10.0;
+      const DynamicFormation high(b);
+      const double line = high.BackLineX(w, phase);
+      EXPECT_GE(line, plain_screen.BackLineX(w, phase) - 1e-9) << "ball " << bx;
+      EXPECT_GE(high.Home(6, w, phase, sp).x, line + b.holding_mid_gap - 1e-9) << "ball " << bx;
+    }
+  }
+  // With the ball at the centre spot and nothing binding, the back line
+  // stands at its base (no phase shift when contested).
+  WorldState c = PlayOn(2, {0.0, 0.0}, 0.0, {0.0, 0.0});
+  c.offside_line_x = 50.0;
+  DynamicFormationOptions b;
+  b.back_line_base_x = -12.0;
+  EXPECT_NEAR(DynamicFormation(b).BackLineX(c, TeamPhase::kContested), -12.0, 1e-9);
+}
+
 TEST(DefensiveAssignerTest, NearestFreeDefenderMarksTheMostDangerousOpponent) {
   const MatchParams mp = DefaultParams();
   WorldState w = PlayOn(2, {-36.0, -6.0}, 0.0, {-10.0, 0.0});

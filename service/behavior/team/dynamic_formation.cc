@@ -25,6 +25,22 @@ constexpr std::array<Vector2D, 12> kBase = {{
 
 bool IsBack(Role r) { return r == Role::kCenterBack || r == Role::kSideBack; }
 
+// The line's base x from the options (the backs' is the back line's).
+double BaseX(Role r, const DynamicFormationOptions& o) {
+  switch (r) {
+    case Role::kDefensiveMid:
+      return o.holding_mid_base_x;
+    case Role::kMidfielder:
+      return o.mid_base_x;
+    case Role::kWing:
+      return o.wing_base_x;
+    case Role::kForward:
+      return o.forward_base_x;
+    default:
+      return o.back_line_base_x;
+  }
+}
+
 }  // namespace
 
 Role DynamicFormation::RoleOf(int unum) {
@@ -66,7 +82,7 @@ double DynamicFormation::BackLineX(const WorldState& w, TeamPhase phase) const {
   const DynamicFormationOptions& o = options_;
   const Vector2D ball = w.ball.pos;
   // One line, goal-side of the ball.
-  double line = -36.0 + ball.x * o.back_x_share +
+  double line = o.back_line_base_x + ball.x * o.back_x_share +
                 (phase == TeamPhase::kAttack ? o.attack_shift : 0.0) -
                 (phase == TeamPhase::kDefend ? o.defend_shift : 0.0);
   if (phase != TeamPhase::kAttack || ball.x < 0.0)
@@ -95,7 +111,7 @@ Vector2D DynamicFormation::Home(int unum, const WorldState& w, TeamPhase phase,
         std::clamp((o.narrow_start_x - ball.x) / (o.narrow_start_x - o.narrow_full_x), 0.0, 1.0);
     narrow = 1.0 - t * (1.0 - (IsBack(role) ? o.back_narrow_min : o.mid_narrow_min));
   }
-  double x = base.x + ball.x * share;
+  double x = BaseX(role, o) + ball.x * share;
   double y = base.y * narrow + ball.y * o.y_share;
   if (phase == TeamPhase::kAttack) x += o.attack_shift;
   if (phase == TeamPhase::kDefend) x -= o.defend_shift;

@@ -110,6 +110,23 @@ struct DynamicFormationOptions {
   double mid_narrow_min = 0.7;
   double narrow_start_x = 0.0;
   double narrow_full_x = -36.0;
+  // Base x of each line with the ball at the centre spot (metres, our
+  // frame; the y of every role comes from Base()): the back line
+  // (BackLineX; the side backs stand 1 m above it), the holding
+  // midfielder, the midfielders, the wingers and the centre forward. The
+  // defaults are Base()'s, the formation of the first sessions, with which
+  // each line stood 6-11 m deeper than helios-base's wherever the ball was
+  // outside our third (session 16, a least-squares fit of each player's x
+  // on the ball's x in play_on over the .rcg: helios-base against itself,
+  // 2 matches: centre backs -17.8 + 0.47 bx, holding midfielder -7.3 +
+  // 0.60 bx, midfielders -1.4 + 0.60 bx, front three +9.5..+11.4 + 0.60
+  // bx; ours against it, 10 matches: -21.0 + 0.36, -14.5 + 0.44, -8.4 +
+  // 0.49, -0.1..+1.2 + 0.64).
+  double back_line_base_x = -36.0;
+  double holding_mid_base_x = -25.0;
+  double mid_base_x = -15.0;
+  double wing_base_x = -3.0;
+  double forward_base_x = -1.0;
 };
 
 class DynamicFormation {
