@@ -728,6 +728,42 @@ TEST_F(PlannerTest, PressedWithNoForwardDribbleTheEscapeTurnsAway) {
   }
 }
 
+TEST_F(PlannerTest, PressedWithNothingSafeTheRiskyPassComesBeforeTheClear) {
+  // Midfield, boxed in (no dribble is safe), a teammate 14 m away and an
+  // opponent just behind him, moved away until a pass to him beats that
+  // opponent by 0 or 1 cycles, not by the safe margin (2): by default the
+  // rules clear; with pressed_pass_margin 0 they pass to him.
+  RuleBasedPlannerOptions risky_options;
+  risky_options.pressed_pass_margin = 0;
+  RuleBasedOnBallPlanner risky(risky_options);
+  bool found = false;
+  for (double off = 0.0; off <= 8.0 && !found; off += 0.25) {
+    WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+    w.from_fullstate = false;  // the safe margin is perception_pass_margin (2)
+    w.self.vel = Vector2D(0.0, 0.0);
+    for (const Vector2D& p : {Vector2D(3.5, 0.0), Vector2D(3.0, 3.5), Vector2D(3.0, -3.5),
+                              Vector2D(0.5, 5.0), Vector2D(-2.5, 2.0), Vector2D(-3.0, -1.5)}) {
+      w.opponents.push_back(Player(false, static_cast<int>(w.opponents.size()) + 2, p, 180.0));
+    }
+    w.teammates.push_back(Player(true, 9, {-1.0, -14.0}));
+    w.opponents.push_back(
+        Player(false, 11, Vector2D(-1.0, -16.0) + Vector2D(off, -off * 0.3), 180.0));
+    DecisionContext ctx(w, models_);
+    if (planner_.BestDribble(ctx) || planner_.BestShot(ctx, 1)) continue;
+    if (planner_.BestPassAtMargin(ctx, 1, 2) || !planner_.BestPassAtMargin(ctx, 1, 0)) continue;
+    found = true;
+    EXPECT_EQ(planner_.Plan(ctx, {}).kind, OnBallAction::Kind::kClear) << "off " << off;
+    const OnBallAction a = risky.Plan(ctx, {});
+    EXPECT_EQ(a.kind, OnBallAction::Kind::kPass) << "off " << off;
+    EXPECT_EQ(a.receiver_unum, 9);
+    // Not at a set play: there the clear stays.
+    OnBallRequest set_play;
+    set_play.set_play = true;
+    EXPECT_NE(risky.Plan(ctx, set_play).kind, OnBallAction::Kind::kPass);
+  }
+  EXPECT_TRUE(found) << "no opponent offset gave a pass between the margins";
+}
+
 TEST_F(PlannerTest, AClearOutOfPlayCountsAsTheirs) {
   // Pressed near the touch line in their half, opponents spread in front:
   // no opponent reaches a ball kicked out, so without clear_out_cycles the

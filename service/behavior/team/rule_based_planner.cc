@@ -146,15 +146,22 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestShot(const DecisionConte
 std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPass(const DecisionContext& ctx,
                                                              int max_kicks) const {
   const WorldState& w = ctx.world();
+  int need_margin = w.from_fullstate ? options_.pass_margin : options_.perception_pass_margin;
+  if (w.ball.pos.x >= options_.attack_pass_min_x) {
+    need_margin = std::min(need_margin, options_.attack_pass_margin);
+  }
+  return BestPassAtMargin(ctx, max_kicks, need_margin);
+}
+
+std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPassAtMargin(const DecisionContext& ctx,
+                                                                     int max_kicks,
+                                                                     int need_margin) const {
+  const WorldState& w = ctx.world();
   const ServerParam& sp = ctx.sp();
   const KickModel& km = ctx.models().kick(w.self.type_id);
   const KickGeometry g{w.self.pos, w.self.body, w.ball.pos, w.ball.vel};
   const double half_l = sp.pitch_length * 0.5 - 1.0;
   const double half_w = sp.pitch_width * 0.5 - 1.0;
-  int need_margin = w.from_fullstate ? options_.pass_margin : options_.perception_pass_margin;
-  if (w.ball.pos.x >= options_.attack_pass_min_x) {
-    need_margin = std::min(need_margin, options_.attack_pass_margin);
-  }
   std::optional<OnBallAction> best;
   // One buffer for every receiver's points (no allocation per receiver).
   std::vector<Vector2D> points;
@@ -372,6 +379,13 @@ OnBallAction RuleBasedOnBallPlanner::Plan(const DecisionContext& ctx,
       hold.target = ctx.ball().pos;
       hold.value = FieldValue(ctx.ball().pos, ctx.sp());
       return hold;
+    }
+  }
+  const int safe_margin =
+      ctx.world().from_fullstate ? options_.pass_margin : options_.perception_pass_margin;
+  if (!request.set_play && options_.pressed_pass_margin < safe_margin) {
+    if (auto risky = BestPassAtMargin(ctx, max_kicks, options_.pressed_pass_margin)) {
+      return *risky;
     }
   }
   return Clear(ctx, max_kicks);

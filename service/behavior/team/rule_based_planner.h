@@ -8,7 +8,8 @@
 // or forward dribble (dashes at the power the StaminaPolicy leaves for
 // them; pressed, optionally a dribble away -- escape_dribble_min_x),
 // whichever gains more by a simple field value; else
-// hold when nobody presses; else clear: toward a teammate who reaches the
+// hold when nobody presses; else (optionally, pressed_pass_margin) a pass
+// at a smaller margin; else clear: toward a teammate who reaches the
 // ball first when there is one, else away from the opponents. Pressed (an
 // opponent about to reach the ball), every kick is a single kick. All
 // reach times come from the InterceptEstimator on the kicked ball.
@@ -138,6 +139,14 @@ struct RuleBasedPlannerOptions {
   double through_pass_half_angle = 30.0;
   int through_pass_angles = 3;
   double through_pass_onside_margin = 1.0;
+  // Pressed with nothing safe (no shot, pass or dribble, an opponent
+  // within hold_safe_dist), pass to the teammate with the best pass at
+  // this margin (cycles; may be negative) before clearing. A clear is
+  // mostly a ball for them: over 9 matches with each line at helios-base's
+  // depth (session 16), 30 of our 51 possessions a match ended in a clear
+  // (15.3 stolen at our feet, 14.7 picked up free). Above the margin of
+  // the safe pass (the default, 100) = off.
+  int pressed_pass_margin = 100;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
@@ -154,6 +163,9 @@ class RuleBasedOnBallPlanner : public OnBallPlanner {
   // The parts, for tests and for other planners' fallbacks.
   std::optional<OnBallAction> BestShot(const DecisionContext& ctx, int max_kicks) const;
   std::optional<OnBallAction> BestPass(const DecisionContext& ctx, int max_kicks) const;
+  // The best pass that beats every opponent by `need_margin` cycles.
+  std::optional<OnBallAction> BestPassAtMargin(const DecisionContext& ctx, int max_kicks,
+                                               int need_margin) const;
   std::optional<OnBallAction> BestDribble(const DecisionContext& ctx) const;
   OnBallAction Clear(const DecisionContext& ctx, int max_kicks) const;
 
