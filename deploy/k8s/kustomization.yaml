@@ -51,6 +51,11 @@ configMapGenerator:
       - strategies/chain_central_front.textproto
       - strategies/rules_goal_angle.textproto
       - strategies/rules_man_marking.textproto
+      - strategies/rules_hb_shape.textproto
+      - strategies/rules_hb_attack.textproto
+      - strategies/rules_pressed_pass.textproto
+      - strategies/rules_front_high.textproto
+      - strategies/rules_far50.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain
