@@ -13,6 +13,10 @@ One line per argument, summed over its finished matches (incomplete.rcg is skipp
   reach-att      share of our possessions in which the ball got into their third
   shots          balls of either side heading into the goal mouth (|y| < 7.01 at
                  the goal line, projected with ball_decay 0.94) at > 1 m/cycle
+  passes         per match, each side's completed passes (a kick followed, in
+                 play_on, by the next kick being a teammate's), how many of
+                 them were received in the opponents' third and their mean
+                 length (kicker's to receiver's position)
 
 When a match directory holds a world trace (WORLD_TRACE=1: m01/trace/*.jsonl), the
 line after it counts how our possessions ended: the opponent's first kick or tackle
@@ -77,10 +81,12 @@ def match_stats(rcg, intents, s):
     last_ours = None
     prev_pos = {}
     prev_ball = None
+    last_kick = None  # (side, unum, x, y) of the last kick in play_on
     with open(rcg, errors='ignore') as f:
         for line in f:
             if line.startswith('(playmode'):
                 mode = line.split()[2].rstrip(')')
+                last_kick = None
                 if mode == 'goal_l':
                     s['gf'] += 1
                 elif mode == 'goal_r':
@@ -121,8 +127,17 @@ def match_stats(rcg, intents, s):
                     cur = [key[0], 0, bx > THIRD]
                 if kicked:
                     cur[1] += 1
+                    kx, ky = pos[key]
+                    if last_kick and last_kick[0] == key[0] and last_kick[1] != key[1]:
+                        side = 'us' if key[0] == 'l' else 'them'
+                        s['pass_' + side] += 1
+                        s['pass_len_' + side] += math.dist(last_kick[2:], (kx, ky))
+                        s['pass_att_' + side] += (kx > THIRD) if key[0] == 'l' else (kx < -THIRD)
+                    last_kick = (key[0], key[1], kx, ky)
                 if not acted:
                     continue
+                if not kicked and last_kick and last_kick[0] != key[0]:
+                    last_kick = None  # their tackle between two of our kicks
                 if key[0] == 'l':
                     last_ours = (int(line.split()[1]), key[1])
                 elif last_ours is not None:
@@ -163,6 +178,9 @@ def run(arg):
               100 * s['att'] / max(s['cycles'], 1), 100 * s['def'] / max(s['cycles'], 1),
               s['poss'] / n, s['poss_kicks'] / max(s['poss'], 1),
               100 * s['poss_att'] / max(s['poss'], 1), s['shots_us'] / n, s['shots_them'] / n))
+    print('  passes/match us %.1f (%.1f in their third, %.1f m) them %.1f (%.1f in our third, %.1f m)' % (
+        s['pass_us'] / n, s['pass_att_us'] / n, s['pass_len_us'] / max(s['pass_us'], 1),
+        s['pass_them'] / n, s['pass_att_them'] / n, s['pass_len_them'] / max(s['pass_them'], 1)))
     if traced:
         losses = sorted(s['loss'].items(), key=lambda kv: -kv[1])
         print('  possessions lost per match: ' + ', '.join(
