@@ -56,6 +56,7 @@ configMapGenerator:
       - strategies/rules_pressed_pass.textproto
       - strategies/rules_front_high.textproto
       - strategies/rules_far50.textproto
+      - strategies/rules_talk.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain

@@ -388,6 +388,12 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
 
   view_.Apply(ctx, look, &cmds);
   cmds.say = DecideSay(ctx, kick, config_.say);
+  // attentionto persists in the server: sent only when the choice changes.
+  if (const std::optional<int> attend = DecideAttention(ctx, config_.say);
+      attend && *attend != attention_unum_) {
+    cmds.attention_to = *attend > 0 ? AttentionCmd{false, true, *attend} : AttentionCmd{};
+    attention_unum_ = *attend;
+  }
   cmds.change_focus = DecideFocus(ctx, cmds, view_.ChooseWidth(ctx), config_.focus);
   // Only this decision's search (last_action_ may be from an earlier one).
   search_stats_.self_cycles = ctx.intercept().self_cycles();

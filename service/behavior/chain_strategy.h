@@ -100,6 +100,8 @@ class ChainStrategy : public Strategy {
   int set_play_kick_cycle_ = 0;
   // The last touch was by a teammate or self (back-pass rule for catches).
   bool ours_touched_last_ = false;
+  // The teammate we last sent attentionto for (0: off; -1: none sent yet).
+  int attention_unum_ = -1;
 };
 
 }  // namespace ss2d

@@ -605,6 +605,76 @@ TEST_F(SkillsTest, SayTellsSeenOpponentsOnTheirCycles) {
   }
 }
 
+TEST_F(SkillsTest, SayReportsSelfWhileATeammateHasTheBall) {
+  SayOptions options;
+  options.opponent_interval = 2;
+  options.self_report_dist = 35.0;
+  // Self 10 m from the ball; teammate 8 has it at his feet.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {10.0, 0.0});
+  w.cycle = 101;
+  w.teammates.push_back(Player(true, 8, {10.5, 0.0}));
+  w.opponents.push_back(Player(false, 9, {-20.0, 0.0}));
+  w.opponents.push_back(Player(false, 4, {5.0, 5.0}));
+  w.opponents.push_back(Player(false, 3, {3.0, 0.0}));
+  w.opponents.push_back(Player(false, 6, {1.0, 0.0}));
+  w.opponents.back().pos_count = 2;  // not seen now
+  {
+    DecisionContext ctx(w, models_);
+    auto said = DecideSay(ctx, std::nullopt, options);
+    ASSERT_TRUE(said.has_value());
+    auto msg = DecodeSay(*said);
+    ASSERT_TRUE(msg.ok());
+    ASSERT_EQ(msg->kind, SayMessage::Kind::kSelf);
+    EXPECT_NEAR(msg->sender_pos.x, 0.0, kSaySelfPosStep);
+    // The two seen opponents nearest to self.
+    ASSERT_EQ(msg->num_opponents, 2);
+    EXPECT_EQ(msg->opponents[0].unum, 3);
+    EXPECT_EQ(msg->opponents[1].unum, 4);
+    // A kick is still said as a kick.
+    EXPECT_EQ(DecodeSay(*DecideSay(ctx, KickReport{{1.0, 0.0}, 8, {5.0, 0.0}}, options))->kind,
+              SayMessage::Kind::kPass);
+    // Off: quiet, as before.
+    SayOptions off = options;
+    off.self_report_dist = 0.0;
+    EXPECT_FALSE(DecideSay(ctx, std::nullopt, off).has_value());
+    // Farther from the ball than self_report_dist: quiet.
+    SayOptions near = options;
+    near.self_report_dist = 9.0;
+    EXPECT_FALSE(DecideSay(ctx, std::nullopt, near).has_value());
+  }
+  // Nobody of ours at the ball: no self report (self says the ball).
+  w.teammates.back().pos = {20.0, 0.0};
+  {
+    DecisionContext ctx(w, models_);
+    EXPECT_EQ(DecodeSay(*DecideSay(ctx, std::nullopt, options))->kind, SayMessage::Kind::kBall);
+  }
+}
+
+TEST_F(SkillsTest, AttentionGoesToTheTeammateAtTheBall) {
+  SayOptions options;
+  options.attend_ball_holder = true;
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {10.0, 0.0});
+  w.teammates.push_back(Player(true, 8, {10.5, 0.0}));
+  w.teammates.push_back(Player(true, 9, {11.5, 0.0}));
+  {
+    DecisionContext ctx(w, models_);
+    EXPECT_EQ(DecideAttention(ctx, options), std::optional<int>(8));
+    EXPECT_FALSE(DecideAttention(ctx, SayOptions{}).has_value());  // off
+  }
+  // Not seen for 4 cycles: 9 is the one at the ball we know.
+  w.teammates[0].pos_count = 4;
+  {
+    DecisionContext ctx(w, models_);
+    EXPECT_EQ(DecideAttention(ctx, options), std::optional<int>(9));
+  }
+  // Self at the ball: attention off.
+  w.self.pos = {10.2, 0.0};
+  {
+    DecisionContext ctx(w, models_);
+    EXPECT_EQ(DecideAttention(ctx, options), std::optional<int>(0));
+  }
+}
+
 TEST_F(SkillsTest, FocusGoesToTheNextBallWithinTheLimits) {
   // Ball 20 m ahead, 5 m to the left, rolling +x; self still, facing 0,
   // neck 10, focus 3 m / -5 deg now; the neck turns by -10 this cycle.

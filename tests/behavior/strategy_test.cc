@@ -179,5 +179,33 @@ TEST(ChainStrategyTest, NearBallChaserGoesTooWhenOptionSet) {
   EXPECT_STRNE(stats.intent, "intercept");
 }
 
+TEST(ChainStrategyTest, AttentionToTheHolderIsSentWhenItChanges) {
+  // Teammate 8 has the ball; self (7) listens to him, once.
+  const MatchParams mp = DefaultParams();
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {10.0, 0.0});
+  w.teammates.push_back(Player(true, 8, {10.5, 0.0}));
+  w.opponents.push_back(Player(false, 5, {40.0, -20.0}, 180.0));
+  StrategyConfig config;
+  config.say.attend_ball_holder = true;
+  auto s = MakeStrategy("rules", config);
+  const PlayerCommands c0 = s->Decide(w, mp, {}, nullptr);
+  ASSERT_TRUE(c0.attention_to.has_value());
+  EXPECT_FALSE(c0.attention_to->off);
+  EXPECT_TRUE(c0.attention_to->our_team);
+  EXPECT_EQ(c0.attention_to->unum, 8);
+  w.cycle += 1;
+  EXPECT_FALSE(s->Decide(w, mp, {}, nullptr).attention_to.has_value());
+  // The ball leaves him: attention off.
+  w.cycle += 1;
+  w.ball.pos = {30.0, 0.0};
+  const PlayerCommands c2 = s->Decide(w, mp, {}, nullptr);
+  ASSERT_TRUE(c2.attention_to.has_value());
+  EXPECT_TRUE(c2.attention_to->off);
+  // Off by default: never sent.
+  auto plain = MakeStrategy("rules");
+  w.ball.pos = {10.0, 0.0};
+  EXPECT_FALSE(plain->Decide(w, mp, {}, nullptr).attention_to.has_value());
+}
+
 }  // namespace
 }  // namespace ss2d

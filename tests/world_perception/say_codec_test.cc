@@ -143,6 +143,48 @@ TEST(SayCodecTest, OpponentsRoundTripWithinHalfAStep) {
   EXPECT_FALSE(DecodeSay("o_________").ok());
 }
 
+TEST(SayCodecTest, SelfReportsRoundTripWithinHalfAStep) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> ux(-57.5, 57.5), uy(-39, 39);
+  std::uniform_int_distribution<int> un(1, 11), count(0, kSaySelfMaxOpponents);
+  for (int i = 0; i < 20000; ++i) {
+    SayMessage m;
+    m.kind = SayMessage::Kind::kSelf;
+    m.sender_pos = {ux(rng), uy(rng)};
+    m.num_opponents = count(rng);
+    for (int k = 0; k < m.num_opponents; ++k) {
+      m.opponents[static_cast<size_t>(k)] = {un(rng), {ux(rng), uy(rng)}};
+    }
+    const std::optional<SayMessage> d = RoundTrip(m, 10);
+    ASSERT_TRUE(d.has_value());
+    ASSERT_EQ(d->kind, SayMessage::Kind::kSelf);
+    EXPECT_LE(std::fabs(d->sender_pos.x - m.sender_pos.x), kSaySelfPosStep / 2 + 1e-9);
+    EXPECT_LE(std::fabs(d->sender_pos.y - m.sender_pos.y), kSaySelfPosStep / 2 + 1e-9);
+    ASSERT_EQ(d->num_opponents, m.num_opponents);
+    for (int k = 0; k < m.num_opponents; ++k) {
+      const SaidPlayer& a = m.opponents[static_cast<size_t>(k)];
+      const SaidPlayer& b = d->opponents[static_cast<size_t>(k)];
+      EXPECT_EQ(b.unum, a.unum);
+      EXPECT_LE(std::fabs(b.pos.x - a.pos.x), kSayOpponentPosStep / 2 + 1e-9);
+      EXPECT_LE(std::fabs(b.pos.y - a.pos.y), kSayOpponentPosStep / 2 + 1e-9);
+    }
+  }
+  // A third opponent is not sent; off the pitch is clamped to its corner.
+  SayMessage m;
+  m.kind = SayMessage::Kind::kSelf;
+  m.sender_pos = {80.0, -50.0};
+  m.num_opponents = 3;
+  m.opponents = {{{2, {1.0, 1.0}}, {3, {2.0, 2.0}}, {4, {3.0, 3.0}}}};
+  absl::StatusOr<SayMessage> d = DecodeSay(EncodeSay(m));
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d->num_opponents, 2);
+  EXPECT_DOUBLE_EQ(d->sender_pos.x, 57.5);
+  EXPECT_DOUBLE_EQ(d->sender_pos.y, -39.0);
+  // The largest 9 digits are past the last position level.
+  EXPECT_FALSE(DecodeSay("s_________").ok());
+  EXPECT_FALSE(DecodeSay("s12345678").ok());  // too short
+}
+
 TEST(SayCodecTest, RejectsForeignMessages) {
   EXPECT_FALSE(DecodeSay("").ok());
   EXPECT_FALSE(DecodeSay("hello").ok());

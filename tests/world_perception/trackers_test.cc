@@ -300,6 +300,29 @@ TEST_F(PlayerTrackerTest, UnseenRunnerDashesOnForTheSustainCycles) {
   EXPECT_DOUBLE_EQ(sustained.opponents()[0].pos.x, x);
 }
 
+TEST_F(PlayerTrackerTest, HeardTeammatesUpdateTheirTrackButNeverSelf) {
+  brain::v1::See s1;
+  synth_.AddPlayer(me_, {{10, 0}, {}}, "Us", 7, true, 0, &s1);
+  tracker_.OnSee(s1, me_.pos, 0.0, {}, 120.0, sp_);
+  ASSERT_EQ(tracker_.teammates().size(), 1u);
+  for (int i = 0; i < 3; ++i) tracker_.Predict(sp_, true);
+  // Three cycles unseen: #7's report of itself wins.
+  tracker_.OnHeardTeammate(7, {14.0, 2.0}, 1);
+  const PlayerState* seven = Find(tracker_.teammates(), 7);
+  ASSERT_NE(seven, nullptr);
+  EXPECT_NEAR(seven->pos.x, 14.0, 1e-9);
+  EXPECT_EQ(seven->pos_count, 1);
+  EXPECT_TRUE(seven->ours);
+  // A teammate we have no track of starts one; self is never tracked.
+  tracker_.OnHeardTeammate(9, {30.0, -10.0}, 1);
+  tracker_.OnHeardTeammate(4, {0.0, 0.0}, 1);  // self (Reset("Us", 4))
+  ASSERT_EQ(tracker_.teammates().size(), 2u);
+  const PlayerState* nine = Find(tracker_.teammates(), 9);
+  ASSERT_NE(nine, nullptr);
+  EXPECT_TRUE(nine->ours);
+  EXPECT_TRUE(tracker_.opponents().empty());
+}
+
 TEST_F(PlayerTrackerTest, HeardOpponentsUpdateOnlyStalerTracks) {
   brain::v1::See s1;
   synth_.AddPlayer(me_, {{10, 0}, {}}, "Them", 5, true, 0, &s1);
@@ -460,6 +483,38 @@ TEST(PerceptionWorldModelTest, HearsTeammateBall) {
   EXPECT_NEAR(wm.state().ball.pos.x, 11.0, 0.1);  // one step old
   EXPECT_NEAR(wm.state().ball.vel.x, 0.94, 0.02);
   EXPECT_EQ(wm.state().ball.pos_count, 2);
+}
+
+// A teammate's self report ('s') places that teammate (by the hear's unum)
+// and the opponents it names; the ball is not touched.
+TEST(PerceptionWorldModelTest, HearsWhereATeammateIs) {
+  PerceptionWorldModel wm;
+  ASSERT_TRUE(wm.Init(MakeHello(brain::v1::SIDE_LEFT, 2)).ok());
+  brain::v1::DecisionRequest req;
+  *req.add_messages() = SenseBody(10, 0.0);
+  brain::v1::ServerMessage hear;
+  hear.mutable_hear()->set_time(10);
+  auto* tm = hear.mutable_hear()->mutable_teammate();
+  tm->set_unum(9);
+  SayMessage msg;
+  msg.kind = SayMessage::Kind::kSelf;
+  msg.sender_pos = {20.0, -8.0};
+  msg.num_opponents = 1;
+  msg.opponents[0] = {4, {22.0, -6.0}};
+  tm->set_message(EncodeSay(msg));
+  *req.add_messages() = hear;
+  wm.Update(req);
+  const PlayerState* nine = nullptr;
+  for (const PlayerState& t : wm.state().teammates) {
+    if (t.unum == 9) nine = &t;
+  }
+  ASSERT_NE(nine, nullptr);
+  EXPECT_NEAR(nine->pos.x, 20.0, kSaySelfPosStep);
+  EXPECT_NEAR(nine->pos.y, -8.0, kSaySelfPosStep);
+  EXPECT_LE(nine->pos_count, 2);
+  ASSERT_EQ(wm.state().opponents.size(), 1u);
+  EXPECT_EQ(wm.state().opponents[0].unum, 4);
+  EXPECT_GT(wm.state().ball.pos_count, 100);  // still unknown
 }
 
 // Our coach's substitutions before the kick-off reach the player as

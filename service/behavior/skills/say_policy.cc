@@ -44,7 +44,62 @@ std::optional<std::string> SayOpponents(const WorldState& w, const ServerParam& 
   return EncodeSay(msg);
 }
 
+// The teammate (seen within `max_count` cycles) at the ball: within
+// `dist` of it and the nearest of us; nullptr when none is.
+const PlayerState* TeammateAtBall(const WorldState& w, double dist, int max_count) {
+  const PlayerState* best = nullptr;
+  double best_d = dist;
+  for (const PlayerState& t : w.teammates) {
+    if (t.unum <= 0 || t.pos_count > max_count) continue;
+    const double d = t.pos.Dist(w.ball.pos);
+    if (d < best_d) {
+      best_d = d;
+      best = &t;
+    }
+  }
+  if (best != nullptr && w.self.pos.Dist(w.ball.pos) <= best_d) return nullptr;
+  return best;
+}
+
+std::optional<std::string> SaySelf(const WorldState& w, double self_ball_dist,
+                                   const SayOptions& options) {
+  if (self_ball_dist < options.opponent_quiet_ball_dist ||
+      self_ball_dist > options.self_report_dist) {
+    return std::nullopt;
+  }
+  if (TeammateAtBall(w, options.opponent_quiet_ball_dist, 2) == nullptr) return std::nullopt;
+  SayMessage msg;
+  msg.kind = SayMessage::Kind::kSelf;
+  msg.sender_pos = w.self.pos;
+  // The numbered opponents seen now, nearest to self first.
+  std::array<const PlayerState*, 11> seen{};
+  size_t n = 0;
+  for (const PlayerState& o : w.opponents) {
+    if (n == seen.size()) break;
+    if (o.pos_count == 0 && o.unum >= 1 && o.unum <= 11 &&
+        o.pos.Dist(w.self.pos) <= options.opponent_max_dist) {
+      seen[n++] = &o;
+    }
+  }
+  std::sort(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(n),
+            [&](const PlayerState* a, const PlayerState* b) {
+              return a->pos.Dist(w.self.pos) < b->pos.Dist(w.self.pos);
+            });
+  msg.num_opponents = static_cast<int>(std::min<size_t>(n, kSaySelfMaxOpponents));
+  for (int i = 0; i < msg.num_opponents; ++i) {
+    msg.opponents[static_cast<size_t>(i)] = {seen[static_cast<size_t>(i)]->unum,
+                                             seen[static_cast<size_t>(i)]->pos};
+  }
+  return EncodeSay(msg);
+}
+
 }  // namespace
+
+std::optional<int> DecideAttention(const DecisionContext& ctx, const SayOptions& options) {
+  if (!options.attend_ball_holder) return std::nullopt;
+  const PlayerState* holder = TeammateAtBall(ctx.world(), options.opponent_quiet_ball_dist, 3);
+  return holder != nullptr ? holder->unum : 0;
+}
 
 std::optional<std::string> DecideSay(const DecisionContext& ctx,
                                      const std::optional<KickReport>& kick,
@@ -63,6 +118,9 @@ std::optional<std::string> DecideSay(const DecisionContext& ctx,
     return EncodeSay(msg);
   }
   const double mine = w.self.pos.Dist(w.ball.pos);
+  if (options.self_report_dist > 0.0) {
+    if (std::optional<std::string> said = SaySelf(w, mine, options)) return said;
+  }
   if (options.opponent_interval > 0 && w.cycle % options.opponent_interval == 0) {
     return SayOpponents(w, ctx.sp(), mine, options);
   }

@@ -5,7 +5,11 @@
 // sees the ball well (seen this cycle, within max_ball_dist) and no
 // teammate it knows is nearer the ball, it says the ball state and its own
 // distance to the ball (how good the estimate is); on opponent-report
-// cycles (SayOptions::opponent_interval) it says opponents it sees instead.
+// cycles (SayOptions::opponent_interval) it says opponents it sees instead;
+// while a teammate has the ball at his feet, a player near the ball says
+// where it is (SayOptions::self_report_dist), so the holder knows whom he
+// can pass to. DecideAttention chooses whom to listen to (attentionto):
+// the teammate at the ball, so his pass message gets through the others'.
 // Listeners
 // (PerceptionWorldModel) advance a heard state by one step and intersect
 // it with their own see (BallTracker::OnHeard). Messages come
@@ -40,6 +44,20 @@ struct SayOptions {
   int opponent_interval = 2;
   double opponent_max_dist = 30.0;
   double opponent_quiet_ball_dist = 2.0;
+  // Self reports: while a teammate (seen within 2 cycles) is within
+  // opponent_quiet_ball_dist of the ball and self, not kicking, is farther
+  // from it than that but within this distance, say the 's' message (own
+  // position and up to two numbered opponents seen this cycle, the
+  // nearest to self first) instead of keeping quiet. helios-base appends
+  // its own position to its messages within 35 m of the ball (saySelf).
+  // 0 = off. Every listener hears one teammate message a cycle, at random
+  // unless it attends to the sender: use with attend_ball_holder, or the
+  // holder's pass message is lost among the reports.
+  double self_report_dist = 0.0;
+  // Attend to (attentionto our N) the teammate nearest the ball, seen
+  // within 3 cycles, while he is within opponent_quiet_ball_dist of it and
+  // nearer than self; otherwise attention off (hear at random).
+  bool attend_ball_holder = false;
 };
 
 // What self did with the ball this cycle, if anything.
@@ -49,6 +67,10 @@ struct KickReport {
   int receiver = 0;
   Vector2D target;
 };
+
+// The uniform number to attend to (0: attention off) by
+// SayOptions::attend_ball_holder; nullopt when that is off.
+std::optional<int> DecideAttention(const DecisionContext& ctx, const SayOptions& options = {});
 
 std::optional<std::string> DecideSay(const DecisionContext& ctx,
                                      const std::optional<KickReport>& kick,

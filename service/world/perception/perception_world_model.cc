@@ -218,7 +218,10 @@ void PerceptionWorldModel::OnHear(const brain::v1::Hear& hear) {
   if (hear.has_teammate()) {
     absl::StatusOr<SayMessage> m = DecodeSay(hear.teammate().message());
     // Said at the previous cycle's decision, heard now: one step old.
-    if (m.ok() && m->kind == SayMessage::Kind::kOpponents) {
+    if (m.ok() && (m->kind == SayMessage::Kind::kOpponents || m->kind == SayMessage::Kind::kSelf)) {
+      if (m->kind == SayMessage::Kind::kSelf) {
+        players_.OnHeardTeammate(hear.teammate().unum(), m->sender_pos, 1);
+      }
       for (int i = 0; i < m->num_opponents; ++i) {
         const SaidPlayer& o = m->opponents[static_cast<size_t>(i)];
         players_.OnHeardOpponent(o.unum, o.pos, 1);

@@ -13,8 +13,10 @@
 //               players are updated relative to that pose.
 //   hear        referee: play mode (ParsePlayMode) and score (goal_l_N /
 //               goal_r_N); teammate: our SayCodec ball info (lower
-//               confidence, taken only when fresher than ours) and the
-//               opponents a teammate saw (PlayerTracker::OnHeardOpponent).
+//               confidence, taken only when fresher than ours), the
+//               opponents a teammate saw (PlayerTracker::OnHeardOpponent)
+//               and where a teammate is (its self report: OnHeardTeammate,
+//               by the hear's unum).
 //   fullstate   NOT used for the estimate; kept as ground_truth() (via a
 //               FullStateWorldModel) so it can be logged beside it, and
 //               for the research ablation Options::decide_on_truth

@@ -95,23 +95,32 @@ void PlayerTracker::Apply(PlayerState& track, const brain::v1::SeenPlayer& p, co
 }
 
 void PlayerTracker::OnHeardOpponent(int unum, const Vector2D& pos, int age) {
+  OnHeard(1, unum, pos, age);
+}
+
+void PlayerTracker::OnHeardTeammate(int unum, const Vector2D& pos, int age) {
+  if (unum == our_unum_) return;
+  OnHeard(0, unum, pos, age);
+}
+
+void PlayerTracker::OnHeard(int team, int unum, const Vector2D& pos, int age) {
   if (unum < 1 || unum > 11) return;
-  std::vector<PlayerState>& tracks = tracks_[1];
-  matched_[1].assign(tracks.size(), 0);  // Nearest skips matched tracks: none here
+  std::vector<PlayerState>& tracks = tracks_[team];
+  matched_[team].assign(tracks.size(), 0);  // Nearest skips matched tracks: none here
   int idx = -1;
   for (size_t i = 0; i < tracks.size(); ++i) {
     if (tracks[i].unum == unum) idx = static_cast<int>(i);
   }
-  if (idx < 0) idx = Nearest(1, pos, 0.0, /*only_anonymous=*/true);
+  if (idx < 0) idx = Nearest(team, pos, 0.0, /*only_anonymous=*/true);
   if (idx < 0) {
-    if (tracks.size() >= 11) return;
+    if (tracks.size() >= (team == 0 ? 10u : 11u)) return;
     tracks.emplace_back();
     idx = static_cast<int>(tracks.size()) - 1;
   } else if (tracks[static_cast<size_t>(idx)].pos_count <= age) {
     return;  // what we have is as fresh
   }
   PlayerState& t = tracks[static_cast<size_t>(idx)];
-  t.ours = false;
+  t.ours = team == 0;
   t.unum = unum;
   t.pos = pos;
   t.pos_count = age;

@@ -86,11 +86,15 @@ class PlayerTracker {
   // one while the team has fewer than 11 tracks; its velocity is then
   // unknown (zero, vel_count stale).
   void OnHeardOpponent(int unum, const Vector2D& pos, int age);
+  // The same for a teammate's report of itself (never self; at most 10
+  // teammate tracks).
+  void OnHeardTeammate(int unum, const Vector2D& pos, int age);
 
   const std::vector<PlayerState>& teammates() const { return tracks_[0]; }
   const std::vector<PlayerState>& opponents() const { return tracks_[1]; }
 
  private:
+  void OnHeard(int team, int unum, const Vector2D& pos, int age);
   // Index of the best unmatched track of `team` for `pos`, or -1.
   int Nearest(int team, const Vector2D& pos, double dist, bool only_anonymous) const;
   void Apply(PlayerState& track, const brain::v1::SeenPlayer& p, const Vector2D& pos, double face,

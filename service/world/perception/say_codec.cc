@@ -74,8 +74,38 @@ bool ParseDigits(std::string_view s, uint64_t* value) {
 constexpr int kBallDigits = 8;
 constexpr int kPassDigits = 9;
 constexpr int kOpponentDigits = 9;
+constexpr int kSelfDigits = 9;
 // Uniform numbers 1..11, 0 for an empty slot.
 constexpr uint64_t kUnumLevels = 12;
+
+// Pushes `n` opponent slots of `msg` (empty ones as number 0).
+void PushOpponents(const SayMessage& msg, int slots, Packer* p) {
+  const int n = std::clamp(msg.num_opponents, 0, slots);
+  for (int i = 0; i < slots; ++i) {
+    const SaidPlayer& o = msg.opponents[static_cast<size_t>(i)];
+    const bool used = i < n && o.unum >= 1 && o.unum <= 11;
+    p->Push(used ? static_cast<uint64_t>(o.unum) : 0, kUnumLevels);
+    p->Push(used ? Quant(o.pos.x, kMaxX, kSayOpponentPosStep) : 0,
+            Levels(kMaxX, kSayOpponentPosStep));
+    p->Push(used ? Quant(o.pos.y, kMaxY, kSayOpponentPosStep) : 0,
+            Levels(kMaxY, kSayOpponentPosStep));
+  }
+}
+
+// Pops `slots` opponent slots into `m` (the used ones, in order).
+void PopOpponents(int slots, Unpacker* u, SayMessage* m) {
+  std::array<SaidPlayer, kSayMaxOpponents> popped{};
+  for (int i = slots - 1; i >= 0; --i) {
+    SaidPlayer& o = popped[static_cast<size_t>(i)];
+    o.pos.y = Dequant(u->Pop(Levels(kMaxY, kSayOpponentPosStep)), kMaxY, kSayOpponentPosStep);
+    o.pos.x = Dequant(u->Pop(Levels(kMaxX, kSayOpponentPosStep)), kMaxX, kSayOpponentPosStep);
+    o.unum = static_cast<int>(u->Pop(kUnumLevels));
+  }
+  for (int i = 0; i < slots; ++i) {
+    const SaidPlayer& o = popped[static_cast<size_t>(i)];
+    if (o.unum != 0) m->opponents[static_cast<size_t>(m->num_opponents++)] = o;
+  }
+}
 
 }  // namespace
 
@@ -96,18 +126,15 @@ std::string EncodeSay(const SayMessage& msg) {
     out.push_back('b');
     AppendDigits(p.value, kBallDigits, &out);
   } else if (msg.kind == SayMessage::Kind::kOpponents) {
-    const int n = std::clamp(msg.num_opponents, 0, kSayMaxOpponents);
-    for (int i = 0; i < kSayMaxOpponents; ++i) {
-      const SaidPlayer& o = msg.opponents[static_cast<size_t>(i)];
-      const bool used = i < n && o.unum >= 1 && o.unum <= 11;
-      p.Push(used ? static_cast<uint64_t>(o.unum) : 0, kUnumLevels);
-      p.Push(used ? Quant(o.pos.x, kMaxX, kSayOpponentPosStep) : 0,
-             Levels(kMaxX, kSayOpponentPosStep));
-      p.Push(used ? Quant(o.pos.y, kMaxY, kSayOpponentPosStep) : 0,
-             Levels(kMaxY, kSayOpponentPosStep));
-    }
+    PushOpponents(msg, kSayMaxOpponents, &p);
     out.push_back('o');
     AppendDigits(p.value, kOpponentDigits, &out);
+  } else if (msg.kind == SayMessage::Kind::kSelf) {
+    p.Push(Quant(msg.sender_pos.x, kMaxX, kSaySelfPosStep), Levels(kMaxX, kSaySelfPosStep));
+    p.Push(Quant(msg.sender_pos.y, kMaxY, kSaySelfPosStep), Levels(kMaxY, kSaySelfPosStep));
+    PushOpponents(msg, kSaySelfMaxOpponents, &p);
+    out.push_back('s');
+    AppendDigits(p.value, kSelfDigits, &out);
   } else {
     p.Push(Quant(msg.ball_pos.x, kMaxX, kSayPassBallPosStep), Levels(kMaxX, kSayPassBallPosStep));
     p.Push(Quant(msg.ball_pos.y, kMaxY, kSayPassBallPosStep), Levels(kMaxY, kSayPassBallPosStep));
@@ -168,17 +195,20 @@ absl::StatusOr<SayMessage> DecodeSay(std::string_view text) {
       return absl::InvalidArgumentError("say: bad digit");
     }
     m.kind = SayMessage::Kind::kOpponents;
-    std::array<SaidPlayer, kSayMaxOpponents> slots{};
-    for (int i = kSayMaxOpponents - 1; i >= 0; --i) {
-      SaidPlayer& o = slots[static_cast<size_t>(i)];
-      o.pos.y = Dequant(u.Pop(Levels(kMaxY, kSayOpponentPosStep)), kMaxY, kSayOpponentPosStep);
-      o.pos.x = Dequant(u.Pop(Levels(kMaxX, kSayOpponentPosStep)), kMaxX, kSayOpponentPosStep);
-      o.unum = static_cast<int>(u.Pop(kUnumLevels));
-    }
+    PopOpponents(kSayMaxOpponents, &u, &m);
     if (u.value != 0) return absl::InvalidArgumentError("say: range");
-    for (const SaidPlayer& o : slots) {
-      if (o.unum != 0) m.opponents[static_cast<size_t>(m.num_opponents++)] = o;
+    return m;
+  }
+  if (text[0] == 's' && text.size() == 1 + kSelfDigits) {
+    if (!ParseDigits(text.substr(1), &u.value)) {
+      return absl::InvalidArgumentError("say: bad digit");
     }
+    m.kind = SayMessage::Kind::kSelf;
+    PopOpponents(kSaySelfMaxOpponents, &u, &m);
+    m.sender_pos.y = Dequant(u.Pop(Levels(kMaxY, kSaySelfPosStep)), kMaxY, kSaySelfPosStep);
+    const uint64_t xq = u.value;
+    if (xq >= Levels(kMaxX, kSaySelfPosStep)) return absl::InvalidArgumentError("say: range");
+    m.sender_pos.x = Dequant(xq, kMaxX, kSaySelfPosStep);
     return m;
   }
   return absl::InvalidArgumentError("say: not one of our messages");

@@ -14,6 +14,9 @@
 //   'o' + 9 digits (10 chars): up to three opponents the sender saw this
 //                   cycle: uniform number (1..11) and position (0.6 m
 //                   steps), an empty slot coded as number 0.
+//   's' + 9 digits (10 chars): the sender's own position (0.25 m steps)
+//                   and up to two opponents it saw this cycle (as in 'o'):
+//                   what the ball holder needs to pass to the sender.
 // Values are in OUR frame (sender and listeners share it). Out-of-range
 // values are clamped. Maximum errors: half a step (see kBallPosStep, ...).
 //
@@ -38,6 +41,8 @@ inline constexpr double kSayPassTargetStep = 1.0;
 inline constexpr double kSaySenderDistStep = 0.5;
 inline constexpr double kSayOpponentPosStep = 0.6;
 inline constexpr int kSayMaxOpponents = 3;
+inline constexpr double kSaySelfPosStep = 0.25;
+inline constexpr int kSaySelfMaxOpponents = 2;
 
 struct SaidPlayer {
   int unum = 0;  // 1..11
@@ -45,7 +50,7 @@ struct SaidPlayer {
 };
 
 struct SayMessage {
-  enum class Kind { kBall, kPass, kOpponents };
+  enum class Kind { kBall, kPass, kOpponents, kSelf };
   Kind kind = Kind::kBall;
   Vector2D ball_pos;
   Vector2D ball_vel;
@@ -60,10 +65,13 @@ struct SayMessage {
   // kPass only.
   int receiver = 0;
   Vector2D target;
-  // kOpponents only (the ball members are unused): the first
-  // num_opponents entries; more than kSayMaxOpponents are not sent.
+  // kOpponents and kSelf (the ball members are unused): the first
+  // num_opponents entries; more than kSayMaxOpponents (kSelf:
+  // kSaySelfMaxOpponents) are not sent.
   std::array<SaidPlayer, kSayMaxOpponents> opponents{};
   int num_opponents = 0;
+  // kSelf only: where the sender is (its unum comes with the hear).
+  Vector2D sender_pos;
 };
 
 // Encodes `msg`; the result is at most 10 characters.
