@@ -57,6 +57,7 @@ configMapGenerator:
       - strategies/rules_front_high.textproto
       - strategies/rules_far50.textproto
       - strategies/rules_talk.textproto
+      - strategies/rules_attack_shift12.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain

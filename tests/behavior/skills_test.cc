@@ -551,9 +551,10 @@ TEST_F(SkillsTest, SayTellsTheKickedBall) {
   ASSERT_TRUE(dribble.ok());
   EXPECT_EQ(dribble->kind, SayMessage::Kind::kBall);
   EXPECT_TRUE(dribble->kick);
-  // Not the nearest to the ball and not kicking: silent.
+  // Not the nearest to the ball and not kicking: silent (8 is nearer, but
+  // not at the ball: no self report either).
   w.ball.pos = Vector2D(10.0, 0.0);
-  w.teammates.push_back(Player(true, 8, {9.0, 0.0}));
+  w.teammates.push_back(Player(true, 8, {7.5, 0.0}));
   DecisionContext far(w, models_);
   EXPECT_FALSE(DecideSay(far, std::nullopt).has_value());
 }
@@ -561,6 +562,7 @@ TEST_F(SkillsTest, SayTellsTheKickedBall) {
 TEST_F(SkillsTest, SayTellsSeenOpponentsOnTheirCycles) {
   SayOptions options;
   options.opponent_interval = 2;
+  options.self_report_dist = 0.0;  // no self reports (the next test)
   // Self 10 m from the ball, the nearest of us: on odd cycles the ball.
   WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {10.0, 0.0});
   w.cycle = 101;
@@ -606,9 +608,8 @@ TEST_F(SkillsTest, SayTellsSeenOpponentsOnTheirCycles) {
 }
 
 TEST_F(SkillsTest, SayReportsSelfWhileATeammateHasTheBall) {
-  SayOptions options;
+  SayOptions options;  // self reports within 35 m (the default)
   options.opponent_interval = 2;
-  options.self_report_dist = 35.0;
   // Self 10 m from the ball; teammate 8 has it at his feet.
   WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {10.0, 0.0});
   w.cycle = 101;
@@ -651,15 +652,16 @@ TEST_F(SkillsTest, SayReportsSelfWhileATeammateHasTheBall) {
 }
 
 TEST_F(SkillsTest, AttentionGoesToTheTeammateAtTheBall) {
-  SayOptions options;
-  options.attend_ball_holder = true;
+  SayOptions options;  // attend_ball_holder (the default)
+  SayOptions off;
+  off.attend_ball_holder = false;
   WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {10.0, 0.0});
   w.teammates.push_back(Player(true, 8, {10.5, 0.0}));
   w.teammates.push_back(Player(true, 9, {11.5, 0.0}));
   {
     DecisionContext ctx(w, models_);
     EXPECT_EQ(DecideAttention(ctx, options), std::optional<int>(8));
-    EXPECT_FALSE(DecideAttention(ctx, SayOptions{}).has_value());  // off
+    EXPECT_FALSE(DecideAttention(ctx, off).has_value());
   }
   // Not seen for 4 cycles: 9 is the one at the ball we know.
   w.teammates[0].pos_count = 4;

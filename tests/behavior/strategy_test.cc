@@ -185,9 +185,7 @@ TEST(ChainStrategyTest, AttentionToTheHolderIsSentWhenItChanges) {
   WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {10.0, 0.0});
   w.teammates.push_back(Player(true, 8, {10.5, 0.0}));
   w.opponents.push_back(Player(false, 5, {40.0, -20.0}, 180.0));
-  StrategyConfig config;
-  config.say.attend_ball_holder = true;
-  auto s = MakeStrategy("rules", config);
+  auto s = MakeStrategy("rules");  // attend_ball_holder is the default
   const PlayerCommands c0 = s->Decide(w, mp, {}, nullptr);
   ASSERT_TRUE(c0.attention_to.has_value());
   EXPECT_FALSE(c0.attention_to->off);
@@ -201,8 +199,10 @@ TEST(ChainStrategyTest, AttentionToTheHolderIsSentWhenItChanges) {
   const PlayerCommands c2 = s->Decide(w, mp, {}, nullptr);
   ASSERT_TRUE(c2.attention_to.has_value());
   EXPECT_TRUE(c2.attention_to->off);
-  // Off by default: never sent.
-  auto plain = MakeStrategy("rules");
+  // Off: never sent.
+  StrategyConfig config;
+  config.say.attend_ball_holder = false;
+  auto plain = MakeStrategy("rules", config);
   w.ball.pos = {10.0, 0.0};
   EXPECT_FALSE(plain->Decide(w, mp, {}, nullptr).attention_to.has_value());
 }

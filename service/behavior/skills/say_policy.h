@@ -52,12 +52,15 @@ struct SayOptions {
   // its own position to its messages within 35 m of the ball (saySelf).
   // 0 = off. Every listener hears one teammate message a cycle, at random
   // unless it attends to the sender: use with attend_ball_holder, or the
-  // holder's pass message is lost among the reports.
-  double self_report_dist = 0.0;
+  // holder's pass message is lost among the reports. (Session 17, with
+  // attend_ball_holder, 20 matches against helios-base: the holder in
+  // midfield knew 5.1 of the 7.5 teammates within 35 m instead of 3.0;
+  // 0-29 (1.45 a match) against 2.30 without: docs/TEAM.md "Session 17".)
+  double self_report_dist = 35.0;
   // Attend to (attentionto our N) the teammate nearest the ball, seen
   // within 3 cycles, while he is within opponent_quiet_ball_dist of it and
   // nearer than self; otherwise attention off (hear at random).
-  bool attend_ball_holder = false;
+  bool attend_ball_holder = true;
 };
 
 // What self did with the ball this cycle, if anything.
