@@ -58,6 +58,7 @@ configMapGenerator:
       - strategies/rules_far50.textproto
       - strategies/rules_talk.textproto
       - strategies/rules_attack_shift12.textproto
+      - strategies/rules_box_front.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain
