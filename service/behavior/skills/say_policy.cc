@@ -10,6 +10,24 @@ namespace ss2d {
 
 namespace {
 
+// The numbered opponents seen this cycle within `max_dist` of self, the
+// nearest to `key` first, into `out`; returns how many.
+size_t SeenOpponentsNearest(const WorldState& w, double max_dist, const Vector2D& key,
+                            std::array<const PlayerState*, 11>* out) {
+  size_t n = 0;
+  for (const PlayerState& o : w.opponents) {
+    if (n == out->size()) break;
+    if (o.pos_count == 0 && o.unum >= 1 && o.unum <= 11 && o.pos.Dist(w.self.pos) <= max_dist) {
+      (*out)[n++] = &o;
+    }
+  }
+  std::sort(out->begin(), out->begin() + static_cast<std::ptrdiff_t>(n),
+            [&](const PlayerState* a, const PlayerState* b) {
+              return a->pos.Dist(key) < b->pos.Dist(key);
+            });
+  return n;
+}
+
 std::optional<std::string> SayOpponents(const WorldState& w, const ServerParam& sp,
                                         double self_ball_dist, const SayOptions& options) {
   if (self_ball_dist < options.opponent_quiet_ball_dist) return std::nullopt;
@@ -19,21 +37,10 @@ std::optional<std::string> SayOpponents(const WorldState& w, const ServerParam& 
     }
   }
   // Seen this cycle, numbered, near self; the nearest to our goal first.
-  const Vector2D our_goal(-sp.pitch_length * 0.5, 0.0);
   std::array<const PlayerState*, 11> seen{};
-  size_t n = 0;
-  for (const PlayerState& o : w.opponents) {
-    if (n == seen.size()) break;
-    if (o.pos_count == 0 && o.unum >= 1 && o.unum <= 11 &&
-        o.pos.Dist(w.self.pos) <= options.opponent_max_dist) {
-      seen[n++] = &o;
-    }
-  }
+  const size_t n = SeenOpponentsNearest(w, options.opponent_max_dist,
+                                        Vector2D(-sp.pitch_length * 0.5, 0.0), &seen);
   if (n == 0) return std::nullopt;
-  std::sort(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(n),
-            [&](const PlayerState* a, const PlayerState* b) {
-              return a->pos.Dist(our_goal) < b->pos.Dist(our_goal);
-            });
   SayMessage msg;
   msg.kind = SayMessage::Kind::kOpponents;
   msg.num_opponents = static_cast<int>(std::min<size_t>(n, kSayMaxOpponents));
@@ -73,18 +80,7 @@ std::optional<std::string> SaySelf(const WorldState& w, double self_ball_dist,
   msg.sender_pos = w.self.pos;
   // The numbered opponents seen now, nearest to self first.
   std::array<const PlayerState*, 11> seen{};
-  size_t n = 0;
-  for (const PlayerState& o : w.opponents) {
-    if (n == seen.size()) break;
-    if (o.pos_count == 0 && o.unum >= 1 && o.unum <= 11 &&
-        o.pos.Dist(w.self.pos) <= options.opponent_max_dist) {
-      seen[n++] = &o;
-    }
-  }
-  std::sort(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(n),
-            [&](const PlayerState* a, const PlayerState* b) {
-              return a->pos.Dist(w.self.pos) < b->pos.Dist(w.self.pos);
-            });
+  const size_t n = SeenOpponentsNearest(w, options.opponent_max_dist, w.self.pos, &seen);
   msg.num_opponents = static_cast<int>(std::min<size_t>(n, kSaySelfMaxOpponents));
   for (int i = 0; i < msg.num_opponents; ++i) {
     msg.opponents[static_cast<size_t>(i)] = {seen[static_cast<size_t>(i)]->unum,
