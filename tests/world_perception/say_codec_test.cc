@@ -25,6 +25,26 @@ std::optional<SayMessage> RoundTrip(const SayMessage& m, size_t size, bool quote
   return *d;
 }
 
+// `n` opponents with random numbers and positions on the pitch.
+void AddRandomOpponents(int n, std::mt19937& rng, SayMessage* m) {
+  std::uniform_real_distribution<double> ux(-57.5, 57.5), uy(-39, 39);
+  std::uniform_int_distribution<int> un(1, 11);
+  m->num_opponents = n;
+  for (int k = 0; k < n; ++k) m->opponents[static_cast<size_t>(k)] = {un(rng), {ux(rng), uy(rng)}};
+}
+
+// The decoded opponents are the sent ones, within half a position step.
+void ExpectSameOpponents(const SayMessage& sent, const SayMessage& got) {
+  ASSERT_EQ(got.num_opponents, sent.num_opponents);
+  for (int k = 0; k < sent.num_opponents; ++k) {
+    const SaidPlayer& a = sent.opponents[static_cast<size_t>(k)];
+    const SaidPlayer& b = got.opponents[static_cast<size_t>(k)];
+    EXPECT_EQ(b.unum, a.unum);
+    EXPECT_LE(std::fabs(b.pos.x - a.pos.x), kSayOpponentPosStep / 2 + 1e-9);
+    EXPECT_LE(std::fabs(b.pos.y - a.pos.y), kSayOpponentPosStep / 2 + 1e-9);
+  }
+}
+
 TEST(SayCodecTest, BallRoundTripWithinHalfAStep) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> ux(-57.5, 57.5), uy(-39, 39), uv(-3, 3), ud(0, 63.5);
@@ -110,26 +130,15 @@ TEST(SayCodecTest, ExtremesAndClamping) {
 
 TEST(SayCodecTest, OpponentsRoundTripWithinHalfAStep) {
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> ux(-57.5, 57.5), uy(-39, 39);
-  std::uniform_int_distribution<int> un(1, 11), count(0, kSayMaxOpponents);
+  std::uniform_int_distribution<int> count(0, kSayMaxOpponents);
   for (int i = 0; i < 20000; ++i) {
     SayMessage m;
     m.kind = SayMessage::Kind::kOpponents;
-    m.num_opponents = count(rng);
-    for (int k = 0; k < m.num_opponents; ++k) {
-      m.opponents[static_cast<size_t>(k)] = {un(rng), {ux(rng), uy(rng)}};
-    }
+    AddRandomOpponents(count(rng), rng, &m);
     const std::optional<SayMessage> d = RoundTrip(m, 10);
     ASSERT_TRUE(d.has_value());
     ASSERT_EQ(d->kind, SayMessage::Kind::kOpponents);
-    ASSERT_EQ(d->num_opponents, m.num_opponents);
-    for (int k = 0; k < m.num_opponents; ++k) {
-      const SaidPlayer& a = m.opponents[static_cast<size_t>(k)];
-      const SaidPlayer& b = d->opponents[static_cast<size_t>(k)];
-      EXPECT_EQ(b.unum, a.unum);
-      EXPECT_LE(std::fabs(b.pos.x - a.pos.x), kSayOpponentPosStep / 2 + 1e-9);
-      EXPECT_LE(std::fabs(b.pos.y - a.pos.y), kSayOpponentPosStep / 2 + 1e-9);
-    }
+    ExpectSameOpponents(m, *d);
   }
   // Numbers outside 1..11 are not sent; a value past the last slot is refused.
   SayMessage bad;
@@ -146,28 +155,18 @@ TEST(SayCodecTest, OpponentsRoundTripWithinHalfAStep) {
 TEST(SayCodecTest, SelfReportsRoundTripWithinHalfAStep) {
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> ux(-57.5, 57.5), uy(-39, 39);
-  std::uniform_int_distribution<int> un(1, 11), count(0, kSaySelfMaxOpponents);
+  std::uniform_int_distribution<int> count(0, kSaySelfMaxOpponents);
   for (int i = 0; i < 20000; ++i) {
     SayMessage m;
     m.kind = SayMessage::Kind::kSelf;
     m.sender_pos = {ux(rng), uy(rng)};
-    m.num_opponents = count(rng);
-    for (int k = 0; k < m.num_opponents; ++k) {
-      m.opponents[static_cast<size_t>(k)] = {un(rng), {ux(rng), uy(rng)}};
-    }
+    AddRandomOpponents(count(rng), rng, &m);
     const std::optional<SayMessage> d = RoundTrip(m, 10);
     ASSERT_TRUE(d.has_value());
     ASSERT_EQ(d->kind, SayMessage::Kind::kSelf);
     EXPECT_LE(std::fabs(d->sender_pos.x - m.sender_pos.x), kSaySelfPosStep / 2 + 1e-9);
     EXPECT_LE(std::fabs(d->sender_pos.y - m.sender_pos.y), kSaySelfPosStep / 2 + 1e-9);
-    ASSERT_EQ(d->num_opponents, m.num_opponents);
-    for (int k = 0; k < m.num_opponents; ++k) {
-      const SaidPlayer& a = m.opponents[static_cast<size_t>(k)];
-      const SaidPlayer& b = d->opponents[static_cast<size_t>(k)];
-      EXPECT_EQ(b.unum, a.unum);
-      EXPECT_LE(std::fabs(b.pos.x - a.pos.x), kSayOpponentPosStep / 2 + 1e-9);
-      EXPECT_LE(std::fabs(b.pos.y - a.pos.y), kSayOpponentPosStep / 2 + 1e-9);
-    }
+    ExpectSameOpponents(m, *d);
   }
   // A third opponent is not sent; off the pitch is clamped to its corner.
   SayMessage m;

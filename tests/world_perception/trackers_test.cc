@@ -465,21 +465,26 @@ TEST(PerceptionWorldModelTest, DeadReckoningBetweenSees) {
   EXPECT_EQ(wm.state().self.pos_count, 1);
 }
 
+// A request at `time`: a sense_body and teammate `unum` saying `msg`.
+brain::v1::DecisionRequest HearTeammate(int time, int unum, const SayMessage& msg) {
+  brain::v1::DecisionRequest req;
+  *req.add_messages() = SenseBody(time, 0.0);
+  brain::v1::ServerMessage hear;
+  hear.mutable_hear()->set_time(time);
+  auto* tm = hear.mutable_hear()->mutable_teammate();
+  tm->set_unum(unum);
+  tm->set_message(EncodeSay(msg));
+  *req.add_messages() = hear;
+  return req;
+}
+
 TEST(PerceptionWorldModelTest, HearsTeammateBall) {
   PerceptionWorldModel wm;
   ASSERT_TRUE(wm.Init(MakeHello(brain::v1::SIDE_LEFT, 2)).ok());
-  brain::v1::DecisionRequest req;
-  *req.add_messages() = SenseBody(10, 0.0);
-  brain::v1::ServerMessage hear;
-  hear.mutable_hear()->set_time(10);
-  auto* tm = hear.mutable_hear()->mutable_teammate();
-  tm->set_unum(5);
   SayMessage msg;
   msg.ball_pos = {10.0, -3.0};
   msg.ball_vel = {1.0, 0.0};
-  tm->set_message(EncodeSay(msg));
-  *req.add_messages() = hear;
-  wm.Update(req);
+  wm.Update(HearTeammate(10, 5, msg));
   EXPECT_NEAR(wm.state().ball.pos.x, 11.0, 0.1);  // one step old
   EXPECT_NEAR(wm.state().ball.vel.x, 0.94, 0.02);
   EXPECT_EQ(wm.state().ball.pos_count, 2);
@@ -490,20 +495,12 @@ TEST(PerceptionWorldModelTest, HearsTeammateBall) {
 TEST(PerceptionWorldModelTest, HearsWhereATeammateIs) {
   PerceptionWorldModel wm;
   ASSERT_TRUE(wm.Init(MakeHello(brain::v1::SIDE_LEFT, 2)).ok());
-  brain::v1::DecisionRequest req;
-  *req.add_messages() = SenseBody(10, 0.0);
-  brain::v1::ServerMessage hear;
-  hear.mutable_hear()->set_time(10);
-  auto* tm = hear.mutable_hear()->mutable_teammate();
-  tm->set_unum(9);
   SayMessage msg;
   msg.kind = SayMessage::Kind::kSelf;
   msg.sender_pos = {20.0, -8.0};
   msg.num_opponents = 1;
   msg.opponents[0] = {4, {22.0, -6.0}};
-  tm->set_message(EncodeSay(msg));
-  *req.add_messages() = hear;
-  wm.Update(req);
+  wm.Update(HearTeammate(10, 9, msg));
   const PlayerState* nine = nullptr;
   for (const PlayerState& t : wm.state().teammates) {
     if (t.unum == 9) nine = &t;
