@@ -190,6 +190,8 @@ SS2D_STRATEGY_FIELD(rules, through_pass_half_angle, rules.through_pass_half_angl
 SS2D_STRATEGY_FIELD(rules, through_pass_angles, rules.through_pass_angles)
 SS2D_STRATEGY_FIELD(rules, through_pass_onside_margin, rules.through_pass_onside_margin)
 SS2D_STRATEGY_FIELD(rules, pressed_pass_margin, rules.pressed_pass_margin)
+SS2D_STRATEGY_FIELD(rules, attack_dribble_min_x, rules.attack_dribble_min_x)
+SS2D_STRATEGY_FIELD(rules, attack_dribble_margin, rules.attack_dribble_margin)
 SS2D_STRATEGY_FIELD(team, position_dist_thr, position_dist_thr)
 SS2D_STRATEGY_FIELD(team, block_dist_thr, block_dist_thr)
 SS2D_STRATEGY_FIELD(team, far_from_play_dist, far_from_play_dist)

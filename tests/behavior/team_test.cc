@@ -971,6 +971,40 @@ TEST_F(PlannerTest, AttackPassMarginOnlyBeyondItsLine) {
   }
 }
 
+TEST_F(PlannerTest, AttackDribbleMarginOnlyBeyondItsLine) {
+  // A winger boxed in by a ring of opponents in front of him, the ring
+  // widened step by step, at their by-line and at midfield: with
+  // attack_dribble_min_x 36 and margin -1 every dribble found before is
+  // still found, some more are found near their goal, and none more at
+  // midfield.
+  RuleBasedPlannerOptions attack;
+  attack.attack_dribble_min_x = 36.0;
+  attack.attack_dribble_margin = -1;
+  RuleBasedOnBallPlanner bold(attack);
+  for (const double x0 : {38.0, 0.0}) {
+    int bold_only = 0;
+    for (double r = 3.0; r <= 14.0; r += 0.5) {
+      WorldState w = PlayOn(9, {x0, -20.0}, 0.0, {x0 + 0.6, -20.0});
+      w.self.vel = Vector2D(0.0, 0.0);
+      const double goal_dir = (Vector2D(52.5, 0.0) - w.self.pos).Angle();
+      for (int i = 0; i < 5; ++i) {
+        const Vector2D p = w.self.pos + Vector2D::Polar(r, goal_dir - 80.0 + 40.0 * i);
+        w.opponents.push_back(Player(false, i + 2, p, 180.0));
+      }
+      DecisionContext ctx(w, models_);
+      const bool plain = planner_.BestDribble(ctx).has_value();
+      const bool any = bold.BestDribble(ctx).has_value();
+      EXPECT_TRUE(any || !plain) << "x " << x0 << " ring " << r;
+      if (any && !plain) ++bold_only;
+    }
+    if (x0 >= 36.0) {
+      EXPECT_GT(bold_only, 0);
+    } else {
+      EXPECT_EQ(bold_only, 0);
+    }
+  }
+}
+
 TEST_F(PlannerTest, ThroughPassesGoBehindTheirLineOnlyForAnOnsideReceiver) {
   // Our forward 1.5 m onside, open space behind their line: the plain pass
   // meets him short of where he stands, the through ball ahead of him,

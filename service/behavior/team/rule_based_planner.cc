@@ -256,6 +256,9 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestDribble(const DecisionCo
       directions = kDribbleOffsets.size();
     }
   }
+  const int margin = w.ball.pos.x >= options_.attack_dribble_min_x
+                         ? std::min(options_.dribble_margin, options_.attack_dribble_margin)
+                         : options_.dribble_margin;
   for (size_t oi = 0; oi < directions; ++oi) {
     // Escapes only when no forward dribble is safe.
     if (oi == kForwardDribbles && best) break;
@@ -288,7 +291,7 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestDribble(const DecisionCo
       const Vector2D self_next = w.self.pos + w.self.vel;
       if ((w.ball.pos + vel).Dist(self_next) < type.player_size + sp.ball_size + 0.05) continue;
       const int opp = OpponentReach(ctx, vel);
-      if (opp != kNever && opp <= total + options_.dribble_margin) continue;
+      if (opp != kNever && opp <= total + margin) continue;
       OnBallAction a;
       a.kind = OnBallAction::Kind::kDribble;
       a.target = trap;

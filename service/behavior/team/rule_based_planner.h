@@ -147,6 +147,14 @@ struct RuleBasedPlannerOptions {
   // (15.3 stolen at our feet, 14.7 picked up free). Above the margin of
   // the safe pass (the default, 100) = off.
   int pressed_pass_margin = 100;
+  // Dribbles from a ball at x >= attack_dribble_min_x need only
+  // attack_dribble_margin cycles over the dribble (instead of
+  // dribble_margin): near their goal a lost dribble is far from ours, and
+  // the holder at their by-line corner held instead (session 17, 10
+  // matches: 90 holds of 16 cycles each within 25 m of their goal, none
+  // with an opponent within 5 m, 3 shots in all). Beyond the pitch = off.
+  double attack_dribble_min_x = 60.0;
+  int attack_dribble_margin = 0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
