@@ -30,11 +30,13 @@ struct Vector2D {
 
   Eigen::Vector2d ToEigen() const { return {x, y}; }
 
-  double Length() const { return std::hypot(x, y); }
+  // sqrt rather than std::hypot: pitch-sized values cannot overflow, and
+  // hypot's care for that was 5 % of the brain's CPU (session 18, perf).
+  double Length() const { return std::sqrt(x * x + y * y); }
   double SquaredLength() const { return x * x + y * y; }
   // Degrees in (-180, 180]; 0 for the zero vector.
   double Angle() const { return (x == 0.0 && y == 0.0) ? 0.0 : RadToDeg(std::atan2(y, x)); }
-  double Dist(const Vector2D& o) const { return std::hypot(x - o.x, y - o.y); }
+  double Dist(const Vector2D& o) const { return std::sqrt(SquaredDist(o)); }
   double SquaredDist(const Vector2D& o) const {
     return (x - o.x) * (x - o.x) + (y - o.y) * (y - o.y);
   }
@@ -58,9 +60,21 @@ struct Vector2D {
   constexpr Vector2D operator-() const { return {-x, -y}; }
   constexpr Vector2D operator*(double s) const { return {x * s, y * s}; }
   constexpr Vector2D operator/(double s) const { return {x / s, y / s}; }
-  Vector2D& operator+=(const Vector2D& o) { x += o.x; y += o.y; return *this; }
-  Vector2D& operator-=(const Vector2D& o) { x -= o.x; y -= o.y; return *this; }
-  Vector2D& operator*=(double s) { x *= s; y *= s; return *this; }
+  Vector2D& operator+=(const Vector2D& o) {
+    x += o.x;
+    y += o.y;
+    return *this;
+  }
+  Vector2D& operator-=(const Vector2D& o) {
+    x -= o.x;
+    y -= o.y;
+    return *this;
+  }
+  Vector2D& operator*=(double s) {
+    x *= s;
+    y *= s;
+    return *this;
+  }
   constexpr bool operator==(const Vector2D& o) const { return x == o.x && y == o.y; }
   constexpr bool operator!=(const Vector2D& o) const { return !(*this == o); }
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "service/geom/angle.h"
 
@@ -134,16 +135,23 @@ void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_p
   auto dist_consistent = [&](const Vector2D& pos, double d) {
     if (d < lo || d > hi) return false;
     if (!focused) return true;
+    // ObservedDist(dd, f, step) for the three dd below, with f's
+    // quantization error taken once (the same arithmetic, in the same order).
+    constexpr double kEps = 1.0e-10;
     const double f = pos.Dist(focus);
-    constexpr double kHalfRound = 0.05 + 1e-6;
-    if (std::fabs(ObservedDist(d, f, step) - reported) <= kHalfRound) return true;
+    const double f_err = f - std::exp(std::rint(std::log(f + kEps) / step) * step);
+    auto fits = [&](double dd) {
+      const double qd = std::exp(std::rint(std::log(dd + kEps) / step) * step);
+      constexpr double kHalfRound = 0.05 + 1e-6;
+      return std::fabs(std::max(0.0, dd - (f_err + (dd - qd)) / 2.0) - reported) <= kHalfRound;
+    };
     // Our own pose error: the true distance may be a little off ours.
-    return std::fabs(ObservedDist(d * (1.0 - options_.dist_slack), f, step) - reported) <=
-               kHalfRound ||
-           std::fabs(ObservedDist(d * (1.0 + options_.dist_slack), f, step) - reported) <=
-               kHalfRound;
+    return fits(d) || fits(d * (1.0 - options_.dist_slack)) ||
+           fits(d * (1.0 + options_.dist_slack));
   };
   const double dir_tol = 0.5 + options_.dir_slack;
+  // |angle(rel) - abs_dir| <= dir_tol  <=>  rel . e >= |rel| cos(dir_tol).
+  const double cos_dir_tol = std::cos(DegToRad(dir_tol));
   const Vector2D e = Vector2D::Polar(1.0, abs_dir);
   const Vector2D e_perp(-e.y, e.x);
   // DistChg = dist * Quantize(v_r / d, 0.02); DirChg = Quantize(v_t / d in
@@ -163,7 +171,7 @@ void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_p
     const Vector2D rel = s.pos - self_pos;
     const double d = rel.Length();
     if (!dist_consistent(s.pos, d)) return false;
-    if (std::fabs(AngleDiff(rel.Angle(), abs_dir)) > dir_tol) return false;
+    if (rel.Dot(e) < d * cos_dir_tol) return false;
     if (!has_vel) return true;
     const Vector2D v = s.vel - self_vel;
     const double vr = v.Dot(e), vt = v.Dot(e_perp);
@@ -179,7 +187,7 @@ void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_p
   }
   const size_t n = static_cast<size_t>(std::max(1, options_.samples));
   const size_t min_alive = static_cast<size_t>(std::max(1, options_.min_survivors));
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto u01 = [](FastRandom& r) { return r.Uniform01(); };
   auto sample_vel = [&](const Vector2D& around, double spread) {
     if (has_vel) {
       return self_vel + e * (vr_lo + (vr_hi - vr_lo) * u01(rng_)) +
@@ -298,11 +306,10 @@ void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_p
     return;
   }
   // Refill from the survivors with a jitter that stays in the set.
-  std::uniform_int_distribution<size_t> pick(0, alive.size() - 1);
   samples_ = alive;
   const int refill_budget = std::max(1, options_.refill_tries_per_sample) * static_cast<int>(n);
   for (int tries = 0; samples_.size() < n && tries < refill_budget; ++tries) {
-    Sample s = alive[pick(rng_)];
+    Sample s = alive[rng_.Below(alive.size())];
     s.pos += Vector2D(options_.pos_jitter * (2.0 * u01(rng_) - 1.0),
                       options_.pos_jitter * (2.0 * u01(rng_) - 1.0));
     s.vel += Vector2D(options_.vel_jitter * (2.0 * u01(rng_) - 1.0),

@@ -52,11 +52,11 @@
 #define SS2D_SERVICE_WORLD_PERCEPTION_BALL_TRACKER_H_
 
 #include <optional>
-#include <random>
 #include <vector>
 
 #include "service/params/server_param.h"
 #include "service/physics/kick_model.h"
+#include "service/world/perception/fast_random.h"
 #include "service/world/world_state.h"
 #include "ss2d/brain/v1/sensors.pb.h"
 
@@ -182,7 +182,7 @@ class BallTracker {
 
   Options options_;
   std::vector<Sample> samples_;
-  std::mt19937 rng_{20261213};
+  FastRandom rng_{20261213};
   BallState state_;
   Vector2D last_seen_pos_;
   int last_seen_age_ = 1000;
