@@ -59,6 +59,8 @@ configMapGenerator:
       - strategies/rules_talk.textproto
       - strategies/rules_attack_shift12.textproto
       - strategies/rules_box_front.textproto
+      - strategies/rules_front_support.textproto
+      - strategies/rules_attack_dribble.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain

@@ -192,6 +192,8 @@ SS2D_STRATEGY_FIELD(rules, through_pass_onside_margin, rules.through_pass_onside
 SS2D_STRATEGY_FIELD(rules, pressed_pass_margin, rules.pressed_pass_margin)
 SS2D_STRATEGY_FIELD(rules, attack_dribble_min_x, rules.attack_dribble_min_x)
 SS2D_STRATEGY_FIELD(rules, attack_dribble_margin, rules.attack_dribble_margin)
+SS2D_STRATEGY_FIELD(rules, defence_pass_max_x, rules.defence_pass_max_x)
+SS2D_STRATEGY_FIELD(rules, defence_pass_margin, rules.defence_pass_margin)
 SS2D_STRATEGY_FIELD(team, position_dist_thr, position_dist_thr)
 SS2D_STRATEGY_FIELD(team, block_dist_thr, block_dist_thr)
 SS2D_STRATEGY_FIELD(team, far_from_play_dist, far_from_play_dist)

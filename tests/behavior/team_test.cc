@@ -1005,6 +1005,36 @@ TEST_F(PlannerTest, AttackDribbleMarginOnlyBeyondItsLine) {
   }
 }
 
+TEST_F(PlannerTest, DefencePassMarginOnlyBehindItsLine) {
+  // A teammate 14 m away with an opponent behind him, moved away step by
+  // step, in our box and at midfield: with defence_pass_max_x -30 and
+  // margin 4 every pass found in our box was found before, some found
+  // before are not, and at midfield the same are found.
+  RuleBasedPlannerOptions careful;
+  careful.defence_pass_max_x = -30.0;
+  careful.defence_pass_margin = 4;
+  RuleBasedOnBallPlanner safe(careful);
+  for (const double x0 : {-45.0, 0.0}) {
+    int plain_only = 0;
+    for (double off = 0.0; off <= 8.0; off += 0.25) {
+      WorldState w = PlayOn(2, {x0, -20.0}, 90.0, {x0, -19.4});
+      w.teammates.push_back(Player(true, 6, {x0 + 1.0, -6.0}));
+      w.opponents.push_back(
+          Player(false, 9, Vector2D(x0 + 1.0, -4.0) + Vector2D(off, off * 0.3), 180.0));
+      DecisionContext ctx(w, models_);
+      const bool plain = planner_.BestPass(ctx, 3).has_value();
+      const bool careful_found = safe.BestPass(ctx, 3).has_value();
+      EXPECT_TRUE(plain || !careful_found) << "x " << x0 << " opponent " << off;
+      if (plain && !careful_found) ++plain_only;
+    }
+    if (x0 <= -30.0) {
+      EXPECT_GT(plain_only, 0);
+    } else {
+      EXPECT_EQ(plain_only, 0);
+    }
+  }
+}
+
 TEST_F(PlannerTest, ThroughPassesGoBehindTheirLineOnlyForAnOnsideReceiver) {
   // Our forward 1.5 m onside, open space behind their line: the plain pass
   // meets him short of where he stands, the through ball ahead of him,

@@ -150,6 +150,9 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPass(const DecisionConte
   if (w.ball.pos.x >= options_.attack_pass_min_x) {
     need_margin = std::min(need_margin, options_.attack_pass_margin);
   }
+  if (w.ball.pos.x <= options_.defence_pass_max_x) {
+    need_margin = std::max(need_margin, options_.defence_pass_margin);
+  }
   return BestPassAtMargin(ctx, max_kicks, need_margin);
 }
 

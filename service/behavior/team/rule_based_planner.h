@@ -155,6 +155,15 @@ struct RuleBasedPlannerOptions {
   // with an opponent within 5 m, 3 shots in all). Beyond the pitch = off.
   double attack_dribble_min_x = 60.0;
   int attack_dribble_margin = 0;
+  // Passes from a ball at x <= defence_pass_max_x need at least
+  // defence_pass_margin cycles (when that is more than the margin above):
+  // near our goal a lost pass is a shot. Session 18: of the 15 goals
+  // against in 10 matches of the default, 9 came within 14 of their kicks
+  // after our last touch at x < -28 (5 passes, 4 clears; one pass from
+  // x -50.9, two of their kicks before the goal). Behind our goal line (the
+  // default) = off.
+  double defence_pass_max_x = -60.0;
+  int defence_pass_margin = 3;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
