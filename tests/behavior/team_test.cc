@@ -1035,6 +1035,42 @@ TEST_F(PlannerTest, DefencePassMarginOnlyBehindItsLine) {
   }
 }
 
+TEST_F(PlannerTest, PressedInTheirBoxTheBlockedShotComesBeforeTheClear) {
+  // Boxed in 12 m from their goal, every lane to the mouth covered: no
+  // safe shot, pass or dribble; by default the rules clear, with
+  // pressed_shot_dist 16 they shoot anyway. The same block 30 m out: a
+  // clear either way.
+  RuleBasedPlannerOptions bold_options;
+  bold_options.pressed_shot_dist = 16.0;
+  RuleBasedOnBallPlanner bold(bold_options);
+  for (const double dist : {12.0, 30.0}) {
+    const double x0 = 52.5 - dist;
+    WorldState w = PlayOn(10, {x0, 0.0}, 0.0, {x0 + 0.6, 0.0});
+    w.self.vel = Vector2D(0.0, 0.0);
+    w.offside_line_x = 52.5;
+    for (const Vector2D& p : {Vector2D(2.0, 0.0), Vector2D(2.0, 0.9), Vector2D(2.0, -0.9),
+                              Vector2D(2.0, 1.8), Vector2D(2.0, -1.8), Vector2D(0.0, 3.0),
+                              Vector2D(0.0, -3.0), Vector2D(-2.0, 2.0), Vector2D(-2.0, -2.0)}) {
+      w.opponents.push_back(
+          Player(false, static_cast<int>(w.opponents.size()) + 2, w.ball.pos + p, 180.0));
+    }
+    w.opponents.push_back(Player(false, 1, {51.0, 0.0}, 180.0));
+    w.opponents.back().goalie = true;
+    DecisionContext ctx(w, models_);
+    ASSERT_FALSE(planner_.BestShot(ctx, 1).has_value()) << dist;
+    ASSERT_FALSE(planner_.BestDribble(ctx).has_value()) << dist;
+    EXPECT_EQ(planner_.Plan(ctx, {}).kind, OnBallAction::Kind::kClear) << dist;
+    const OnBallAction a = bold.Plan(ctx, {});
+    if (dist <= 16.0) {
+      EXPECT_EQ(a.kind, OnBallAction::Kind::kShoot);
+      EXPECT_NEAR(a.target.x, 52.5, 1e-9);
+      EXPECT_LE(std::fabs(a.target.y), 7.01);
+    } else {
+      EXPECT_EQ(a.kind, OnBallAction::Kind::kClear);
+    }
+  }
+}
+
 TEST_F(PlannerTest, ThroughPassesGoBehindTheirLineOnlyForAnOnsideReceiver) {
   // Our forward 1.5 m onside, open space behind their line: the plain pass
   // meets him short of where he stands, the through ball ahead of him,

@@ -103,10 +103,16 @@ int RuleBasedOnBallPlanner::TeammateReach(const DecisionContext& ctx, const Vect
 
 std::optional<OnBallAction> RuleBasedOnBallPlanner::BestShot(const DecisionContext& ctx,
                                                              int max_kicks) const {
+  return BestShotAtMargin(ctx, max_kicks, options_.shot_margin, options_.shoot_max_dist);
+}
+
+std::optional<OnBallAction> RuleBasedOnBallPlanner::BestShotAtMargin(const DecisionContext& ctx,
+                                                                     int max_kicks, int need_margin,
+                                                                     double max_dist) const {
   const WorldState& w = ctx.world();
   const ServerParam& sp = ctx.sp();
   const Vector2D goal(sp.pitch_length * 0.5, 0.0);
-  if (w.ball.pos.Dist(goal) > options_.shoot_max_dist) return std::nullopt;
+  if (w.ball.pos.Dist(goal) > max_dist) return std::nullopt;
   const KickModel& km = ctx.models().kick(w.self.type_id);
   const KickGeometry g{w.self.pos, w.self.body, w.ball.pos, w.ball.vel};
   const double half = sp.goal_width * 0.5 - options_.shoot_post_inset;
@@ -126,7 +132,7 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestShot(const DecisionConte
     const int delay = (one.possible && one.speed >= speed - 1e-6) ? 0 : 1;
     const int opp = OpponentReach(ctx, Vector2D::Polar(speed, dir));
     const int margin = (opp == kNever ? 100 : opp - delay) - *travel;
-    if (margin < options_.shot_margin) continue;
+    if (margin < need_margin) continue;
     // Prefer the larger margin, then the point nearer the middle.
     if (margin > best_margin ||
         (margin == best_margin && best && std::fabs(y) < std::fabs(best->target.y))) {
@@ -392,6 +398,13 @@ OnBallAction RuleBasedOnBallPlanner::Plan(const DecisionContext& ctx,
   if (!request.set_play && options_.pressed_pass_margin < safe_margin) {
     if (auto risky = BestPassAtMargin(ctx, max_kicks, options_.pressed_pass_margin)) {
       return *risky;
+    }
+  }
+  if (!request.set_play && options_.pressed_shot_dist > 0.0) {
+    // Any margin: the shot with the largest one.
+    if (auto shot = BestShotAtMargin(ctx, max_kicks, std::numeric_limits<int>::min() / 2,
+                                     options_.pressed_shot_dist)) {
+      return *shot;
     }
   }
   return Clear(ctx, max_kicks);

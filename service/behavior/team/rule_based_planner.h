@@ -9,7 +9,8 @@
 // them; pressed, optionally a dribble away -- escape_dribble_min_x),
 // whichever gains more by a simple field value; else
 // hold when nobody presses; else (optionally, pressed_pass_margin) a pass
-// at a smaller margin; else clear: toward a teammate who reaches the
+// at a smaller margin; else (optionally, pressed_shot_dist) a shot at any
+// margin near their goal; else clear: toward a teammate who reaches the
 // ball first when there is one, else away from the opponents. Pressed (an
 // opponent about to reach the ball), every kick is a single kick. All
 // reach times come from the InterceptEstimator on the kicked ball.
@@ -164,6 +165,13 @@ struct RuleBasedPlannerOptions {
   // default) = off.
   double defence_pass_max_x = -60.0;
   int defence_pass_margin = 3;
+  // Pressed with nothing safe within this distance of their goal centre,
+  // shoot (at the point of the mouth with the largest margin, whatever it
+  // is) instead of clearing: a blocked shot there is no worse than a clear
+  // over their goal line. Session 18, with the dribbles at margin -1 from
+  // x 36 (rules_attack_dribble): 44 clears from within 16 m of their goal
+  // in 10 matches and one shot. 0 = off.
+  double pressed_shot_dist = 0.0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
@@ -179,6 +187,10 @@ class RuleBasedOnBallPlanner : public OnBallPlanner {
 
   // The parts, for tests and for other planners' fallbacks.
   std::optional<OnBallAction> BestShot(const DecisionContext& ctx, int max_kicks) const;
+  // The shot from within `max_dist` of their goal centre that beats every
+  // opponent by `need_margin` cycles (the largest margin first).
+  std::optional<OnBallAction> BestShotAtMargin(const DecisionContext& ctx, int max_kicks,
+                                               int need_margin, double max_dist) const;
   std::optional<OnBallAction> BestPass(const DecisionContext& ctx, int max_kicks) const;
   // The best pass that beats every opponent by `need_margin` cycles.
   std::optional<OnBallAction> BestPassAtMargin(const DecisionContext& ctx, int max_kicks,
