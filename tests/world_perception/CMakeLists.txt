@@ -8,5 +8,6 @@ ss2d_test(world_perception_test
     say_codec_test.cc
     replay_test.cc
     ball_filter_test.cc
+    fast_random_test.cc
   DEPS ss2d_perception ss2d_protocol
   LABELS unit)
