@@ -61,6 +61,10 @@ configMapGenerator:
       - strategies/rules_box_front.textproto
       - strategies/rules_front_support.textproto
       - strategies/rules_attack_dribble.textproto
+      - strategies/rules_attack_dribble_shot.textproto
+      - strategies/rules_defence_pass.textproto
+      - strategies/rules_through10.textproto
+      - strategies/rules_pass_margin3.textproto
 images:
   - name: ss2d-brain
     newName: ss2d-brain
