@@ -3,8 +3,9 @@
 //
 // The ball tracker draws several uniforms for each of its hundreds of
 // hypotheses in every decision; std::mt19937 with
-// std::uniform_real_distribution (two 32-bit draws per double) was a tenth
-// of the brain's CPU in a match (session 18, perf over a running brain).
+// std::uniform_real_distribution (two 32-bit draws per double) took 7 % of
+// the brain's CPU samples in a match (session 18, perf over a running
+// brain).
 // FastRandom is a UniformRandomBitGenerator (so the <random> distributions
 // take it) with Uniform01() (53 random bits in [0, 1)) and Below(n) (in
 // [0, n)) on top. The
