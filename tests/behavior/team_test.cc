@@ -1008,8 +1008,12 @@ TEST_F(PlannerTest, AttackDribbleMarginOnlyBeyondItsLine) {
 TEST_F(PlannerTest, DefencePassMarginOnlyBehindItsLine) {
   // A teammate 14 m away with an opponent behind him, moved away step by
   // step, in our box and at midfield: with defence_pass_max_x -30 and
-  // margin 4 every pass found in our box was found before, some found
-  // before are not, and at midfield the same are found.
+  // margin 4 (the defaults) every pass found in our box is also found with
+  // the option off, some found with it off are not, and at midfield the
+  // same are found.
+  RuleBasedPlannerOptions off_options;
+  off_options.defence_pass_max_x = -60.0;
+  RuleBasedOnBallPlanner without(off_options);
   RuleBasedPlannerOptions careful;
   careful.defence_pass_max_x = -30.0;
   careful.defence_pass_margin = 4;
@@ -1022,7 +1026,7 @@ TEST_F(PlannerTest, DefencePassMarginOnlyBehindItsLine) {
       w.opponents.push_back(
           Player(false, 9, Vector2D(x0 + 1.0, -4.0) + Vector2D(off, off * 0.3), 180.0));
       DecisionContext ctx(w, models_);
-      const bool plain = planner_.BestPass(ctx, 3).has_value();
+      const bool plain = without.BestPass(ctx, 3).has_value();
       const bool careful_found = safe.BestPass(ctx, 3).has_value();
       EXPECT_TRUE(plain || !careful_found) << "x " << x0 << " opponent " << off;
       if (plain && !careful_found) ++plain_only;

@@ -161,10 +161,12 @@ struct RuleBasedPlannerOptions {
   // near our goal a lost pass is a shot. Session 18: of the 15 goals
   // against in 10 matches of the default, 9 came within 14 of their kicks
   // after our last touch at x < -28 (5 passes, 4 clears; one pass from
-  // x -50.9, two of their kicks before the goal). Behind our goal line (the
-  // default) = off.
-  double defence_pass_max_x = -60.0;
-  int defence_pass_margin = 3;
+  // x -50.9, two of their kicks before the goal). At -30 and 4 (the
+  // default since session 18) two runs of 10 matches conceded 1.80 and 1.50
+  // (0-33, W/D/L 0/5/15) against 2.77 (1-83 over 30) for the default
+  // before, run the same afternoon. Behind our goal line = off.
+  double defence_pass_max_x = -30.0;
+  int defence_pass_margin = 4;
   // Pressed with nothing safe within this distance of their goal centre,
   // shoot (at the point of the mouth with the largest margin, whatever it
   // is) instead of clearing: a blocked shot there is no worse than a clear
