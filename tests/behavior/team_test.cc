@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "service/behavior/skills/decision_context.h"
 #include "service/behavior/team/chain_on_ball_planner.h"
@@ -942,6 +943,25 @@ TEST_F(PlannerTest, ATiredHolderPlansTheDribbleHeCanRun) {
   EXPECT_GE(w.self.stamina - tired->dashes * (tired->dash_power - rec), floor - 1e-6);
 }
 
+// Counts the constructed states in which only the wider of two planners
+// finds an action, and checks in each that the narrower one never finds
+// one the wider does not (an option that only widens or only narrows).
+struct WiderOnlyCount {
+  int count = 0;
+  void Add(bool narrow_found, bool wide_found, const std::string& where) {
+    EXPECT_TRUE(wide_found || !narrow_found) << where;
+    if (wide_found && !narrow_found) ++count;
+  }
+  // Some states on the option's side of its line, none on the other.
+  void ExpectOnlyOnItsSide(bool on_its_side) const {
+    if (on_its_side) {
+      EXPECT_GT(count, 0);
+    } else {
+      EXPECT_EQ(count, 0);
+    }
+  }
+};
+
 TEST_F(PlannerTest, AttackPassMarginOnlyBeyondItsLine) {
   // The same lane slid along, at their by-line and at midfield: with
   // attack_pass_min_x 36 and margin 0 every pass found before is still
@@ -951,23 +971,17 @@ TEST_F(PlannerTest, AttackPassMarginOnlyBeyondItsLine) {
   attack.attack_pass_margin = 0;
   RuleBasedOnBallPlanner bold(attack);
   for (const double x0 : {40.0, 0.0}) {
-    int bold_only = 0;
+    WiderOnlyCount bold_only;
     for (double ox = 2.0; ox <= 12.0; ox += 0.5) {
       WorldState w = PlayOn(9, {x0, -20.0}, 90.0, {x0, -19.4});
       w.offside_line_x = 52.5;
       w.teammates.push_back(Player(true, 10, {x0 + 2.0, -8.0}));
       w.opponents.push_back(Player(false, 3, {x0 + 3.5, -20.0 + ox}));
       DecisionContext ctx(w, models_);
-      const bool plain = planner_.BestPass(ctx, 3).has_value();
-      const bool any = bold.BestPass(ctx, 3).has_value();
-      EXPECT_TRUE(any || !plain) << "x " << x0 << " opponent " << ox;
-      if (any && !plain) ++bold_only;
+      bold_only.Add(planner_.BestPass(ctx, 3).has_value(), bold.BestPass(ctx, 3).has_value(),
+                    "x " + std::to_string(x0) + " opponent " + std::to_string(ox));
     }
-    if (x0 >= 36.0) {
-      EXPECT_GT(bold_only, 0);
-    } else {
-      EXPECT_EQ(bold_only, 0);
-    }
+    bold_only.ExpectOnlyOnItsSide(x0 >= 36.0);
   }
 }
 
@@ -982,7 +996,7 @@ TEST_F(PlannerTest, AttackDribbleMarginOnlyBeyondItsLine) {
   attack.attack_dribble_margin = -1;
   RuleBasedOnBallPlanner bold(attack);
   for (const double x0 : {38.0, 0.0}) {
-    int bold_only = 0;
+    WiderOnlyCount bold_only;
     for (double r = 3.0; r <= 14.0; r += 0.5) {
       WorldState w = PlayOn(9, {x0, -20.0}, 0.0, {x0 + 0.6, -20.0});
       w.self.vel = Vector2D(0.0, 0.0);
@@ -992,16 +1006,10 @@ TEST_F(PlannerTest, AttackDribbleMarginOnlyBeyondItsLine) {
         w.opponents.push_back(Player(false, i + 2, p, 180.0));
       }
       DecisionContext ctx(w, models_);
-      const bool plain = planner_.BestDribble(ctx).has_value();
-      const bool any = bold.BestDribble(ctx).has_value();
-      EXPECT_TRUE(any || !plain) << "x " << x0 << " ring " << r;
-      if (any && !plain) ++bold_only;
+      bold_only.Add(planner_.BestDribble(ctx).has_value(), bold.BestDribble(ctx).has_value(),
+                    "x " + std::to_string(x0) + " ring " + std::to_string(r));
     }
-    if (x0 >= 36.0) {
-      EXPECT_GT(bold_only, 0);
-    } else {
-      EXPECT_EQ(bold_only, 0);
-    }
+    bold_only.ExpectOnlyOnItsSide(x0 >= 36.0);
   }
 }
 
@@ -1019,23 +1027,17 @@ TEST_F(PlannerTest, DefencePassMarginOnlyBehindItsLine) {
   careful.defence_pass_margin = 4;
   RuleBasedOnBallPlanner safe(careful);
   for (const double x0 : {-45.0, 0.0}) {
-    int plain_only = 0;
+    WiderOnlyCount plain_only;
     for (double off = 0.0; off <= 8.0; off += 0.25) {
       WorldState w = PlayOn(2, {x0, -20.0}, 90.0, {x0, -19.4});
       w.teammates.push_back(Player(true, 6, {x0 + 1.0, -6.0}));
       w.opponents.push_back(
           Player(false, 9, Vector2D(x0 + 1.0, -4.0) + Vector2D(off, off * 0.3), 180.0));
       DecisionContext ctx(w, models_);
-      const bool plain = without.BestPass(ctx, 3).has_value();
-      const bool careful_found = safe.BestPass(ctx, 3).has_value();
-      EXPECT_TRUE(plain || !careful_found) << "x " << x0 << " opponent " << off;
-      if (plain && !careful_found) ++plain_only;
+      plain_only.Add(safe.BestPass(ctx, 3).has_value(), without.BestPass(ctx, 3).has_value(),
+                     "x " + std::to_string(x0) + " opponent " + std::to_string(off));
     }
-    if (x0 <= -30.0) {
-      EXPECT_GT(plain_only, 0);
-    } else {
-      EXPECT_EQ(plain_only, 0);
-    }
+    plain_only.ExpectOnlyOnItsSide(x0 <= -30.0);
   }
 }
 
