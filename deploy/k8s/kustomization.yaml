@@ -41,6 +41,8 @@ configMapGenerator:
       - strategies/rules_cross.textproto
       - strategies/rules_cross_front.textproto
       - strategies/rules_through.textproto
+      - strategies/chain_attack.textproto
+      - strategies/chain_front.textproto
       - strategies/chain_stay.textproto
       - strategies/chain_stay_clear.textproto
       - strategies/chain_stay_support.textproto

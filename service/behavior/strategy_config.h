@@ -128,6 +128,11 @@ struct StrategyConfig {
   // against 3.88 with man marking (8, the same day). Off by default since
   // session 14.
   bool mark_in_defence = false;
+  // The chain planner decides only with the ball at x >= this (metres,
+  // our side attacks +x); behind it the rules do (their safe passes and
+  // clears near our goal, the search for the attack). Far below the
+  // pitch: the chain everywhere.
+  double chain_min_x = -1000.0;
 };
 
 }  // namespace ss2d

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "service/behavior/skills/decision_context.h"
+#include "service/behavior/strategy_config.h"
+#include "service/behavior/strategy_factory.h"
 #include "service/behavior/team/chain_on_ball_planner.h"
 #include "service/behavior/team/defensive_assigner.h"
 #include "service/behavior/team/dynamic_formation.h"
@@ -1142,6 +1145,38 @@ TEST_F(PlannerTest, ChainHandsAPressedHoldToTheRules) {
   if (plain.Plan(far_ctx, {}).kind == OnBallAction::Kind::kHold) {
     EXPECT_EQ(handing.Plan(far_ctx, {}).kind, OnBallAction::Kind::kHold);
   }
+}
+
+TEST_F(PlannerTest, ChainLeavesTheBallBehindItsLineToTheRules) {
+  // The pressed midfield state above, where the chain holds and the rules
+  // do not: with the rules line ahead of the ball the rules decide, with
+  // it behind the ball the chain does.
+  chain::ChainConfig config;
+  config.evaluator.risk_weight = 0.0;
+  config.opponents.mode = chain::SimpleOpponentPredictor::Mode::kStay;
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+  w.opponents.push_back(Player(false, 6, {2.0, 0.0}, 180.0));
+  w.opponents.push_back(Player(false, 7, {2.5, 1.5}, 180.0));
+  w.opponents.push_back(Player(false, 8, {2.5, -1.5}, 180.0));
+  w.opponents.push_back(Player(false, 9, {0.5, 2.0}, -90.0));
+  w.opponents.push_back(Player(false, 10, {0.5, -2.0}, 90.0));
+  DecisionContext ctx(w, models_);
+  ChainOnBallPlanner behind(config, RuleBasedPlannerOptions{});
+  behind.set_rules_below_x(-1.0);
+  EXPECT_EQ(behind.Plan(ctx, {}).kind, OnBallAction::Kind::kHold);
+  ChainOnBallPlanner ahead(config, RuleBasedPlannerOptions{});
+  ahead.set_rules_below_x(1.0);
+  const OnBallAction ruled = ahead.Plan(ctx, {});
+  const OnBallAction rules = planner_.Plan(ctx, {});
+  EXPECT_NE(ruled.kind, OnBallAction::Kind::kHold);
+  EXPECT_EQ(ruled.kind, rules.kind);
+  EXPECT_NEAR(ruled.target.x, rules.target.x, 1e-9);
+  EXPECT_NEAR(ruled.target.y, rules.target.y, 1e-9);
+  // The strategy's chain_min_x reaches the planner.
+  StrategyConfig strategy;
+  strategy.chain = std::make_shared<chain::ChainConfig>(config);
+  strategy.chain_min_x = 1.0;
+  EXPECT_EQ(MakeChainOnBallPlanner(strategy)->Plan(ctx, {}).kind, rules.kind);
 }
 
 }  // namespace

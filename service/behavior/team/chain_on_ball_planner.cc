@@ -41,7 +41,7 @@ OnBallAction ChainOnBallPlanner::Translate(const chain::CooperativeAction& a) {
 }
 
 OnBallAction ChainOnBallPlanner::Plan(const DecisionContext& ctx, const OnBallRequest& request) {
-  if (request.set_play) return rules_.Plan(ctx, request);
+  if (request.set_play || ctx.ball().pos.x < rules_below_x_) return rules_.Plan(ctx, request);
   if (!planner_ || built_for_ != &ctx.models()) {
     planner_.reset();
     models_ = std::make_unique<chain::ChainModels>(ctx.models().params());
@@ -69,8 +69,10 @@ OnBallAction ChainOnBallPlanner::Plan(const DecisionContext& ctx, const OnBallRe
 
 std::unique_ptr<OnBallPlanner> MakeChainOnBallPlanner(const StrategyConfig& config) {
   const chain::ChainConfig chain_config = config.chain ? *config.chain : chain::ChainConfig{};
-  return std::make_unique<ChainOnBallPlanner>(
+  auto planner = std::make_unique<ChainOnBallPlanner>(
       chain_config, config.rules, config.chain_pressed_hold_dist, StaminaPolicy(config.stamina));
+  planner->set_rules_below_x(config.chain_min_x);
+  return planner;
 }
 
 }  // namespace ss2d

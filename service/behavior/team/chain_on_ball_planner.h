@@ -5,13 +5,16 @@
 // not needed). In set plays, chains whose first action is not a one-kick
 // action fall back to the rule-based planner. With pressed_hold_dist > 0,
 // a chain that would hold the ball with an opponent within that distance
-// of it hands the decision to the rules too (they clear or pass).
+// of it hands the decision to the rules too (they clear or pass); so does
+// a ball behind the rules line (set_rules_below_x: the rules' safe passes
+// and clears in our half, the search where the attack needs it).
 //
 // Owns the ChainModels and the planner, rebuilt when the match parameters
 // change. One per player session; not thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_TEAM_CHAIN_ON_BALL_PLANNER_H_
 #define SS2D_SERVICE_BEHAVIOR_TEAM_CHAIN_ON_BALL_PLANNER_H_
 
+#include <limits>
 #include <memory>
 
 #include "service/behavior/team/on_ball_planner.h"
@@ -31,6 +34,10 @@ class ChainOnBallPlanner : public OnBallPlanner {
   const char* name() const override { return "chain"; }
   OnBallAction Plan(const DecisionContext& ctx, const OnBallRequest& request) override;
 
+  // The rules decide while the ball is at x < `x` (our side attacks +x);
+  // -infinity (the default): the chain decides everywhere.
+  void set_rules_below_x(double x) { rules_below_x_ = x; }
+
   // The chain action as an OnBallAction.
   static OnBallAction Translate(const chain::CooperativeAction& a);
 
@@ -38,6 +45,7 @@ class ChainOnBallPlanner : public OnBallPlanner {
   chain::ChainConfig config_;
   RuleBasedOnBallPlanner rules_;
   double pressed_hold_dist_ = 0.0;
+  double rules_below_x_ = -std::numeric_limits<double>::infinity();
   std::unique_ptr<chain::ChainModels> models_;
   std::unique_ptr<chain::ChainPlanner> planner_;
   const SkillModels* built_for_ = nullptr;
