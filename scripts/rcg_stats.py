@@ -21,7 +21,10 @@ One line per argument, summed over its finished matches (incomplete.rcg is skipp
 When a match directory holds a world trace (WORLD_TRACE=1: m01/trace/*.jsonl), the
 line after it counts how our possessions ended: the opponent's first kick or tackle
 after ours came with the ball at one of our players' feet ("steal", within 1.1 m the
-cycle before) or as a free ball, by the on-ball intent of our last kicker.
+cycle before) or as a free ball, by the on-ball intent of our last kicker ("tackle"
+when our last touch was a tackle; before session 19 this script read the move count
+where the tackle count is, so tackles were not touches and the figures of earlier
+sessions leave them out).
 """
 import collections
 import glob
@@ -33,7 +36,7 @@ import sys
 
 PLAYER = re.compile(
     r'\(\((l|r) (\d+)\) (\d+) (0x[0-9a-f]+) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+)'
-    r'[^()]*(?:\([^()]*\)\s*)*?\(c (\d+) (\d+) (\d+) (\d+) (\d+)')
+    r'[^()]*(?:\([^()]*\)\s*)*?\(c (\d+) (?:\d+ ){7}(\d+)')
 BALL = re.compile(r'\(\(b\) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+)\)')
 THIRD = 17.5
 GOAL_X = 52.5
@@ -112,7 +115,9 @@ def match_stats(rcg, intents, s):
             pos = {}
             for m in PLAYER.finditer(line):
                 key = (m.group(1), int(m.group(2)))
-                kicks, tackles = int(m.group(9)), int(m.group(13))
+                # (c kick dash turn catch move turn_neck change_view say
+                # tackle ...): groups 9 and 10 are the kick and tackle counts.
+                kicks, tackles = int(m.group(9)), int(m.group(10))
                 pos[key] = (float(m.group(5)), float(m.group(6)))
                 kicked = key in prev and kicks > prev[key][0]
                 acted = key in prev and (kicked or tackles > prev[key][1])
@@ -139,12 +144,12 @@ def match_stats(rcg, intents, s):
                 if not kicked and last_kick and last_kick[0] != key[0]:
                     last_kick = None  # their tackle between two of our kicks
                 if key[0] == 'l':
-                    last_ours = (int(line.split()[1]), key[1])
+                    last_ours = (int(line.split()[1]), key[1], kicked)
                 elif last_ours is not None:
                     near = min((math.dist(prev_ball, p) for k, p in prev_pos.items() if k[0] == 'l'),
                                default=99.0) if prev_ball else 99.0
                     how = 'steal' if near < 1.1 else 'free'
-                    intent = '?'
+                    intent = '?' if last_ours[2] else 'tackle'
                     for c in range(last_ours[0] - 1, last_ours[0] - 4, -1):
                         if (c, last_ours[1]) in intents:
                             intent = intents[(c, last_ours[1])]
