@@ -41,6 +41,7 @@ configMapGenerator:
       - strategies/rules_cross.textproto
       - strategies/rules_cross_front.textproto
       - strategies/rules_through.textproto
+      - strategies/rules_mark_by_line.textproto
       - strategies/chain_attack.textproto
       - strategies/chain_front.textproto
       - strategies/chain_stay.textproto

@@ -204,8 +204,12 @@ BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
         target = support_.SupportTarget(ctx, home, ball_at);
       }
     } else if (phase == TeamPhase::kDefend) {
+      // Marks everywhere in defence, or only while the ball is wide at our
+      // by-line (the assigner's zone condition: cut-back and far-post
+      // zones, then the opponents nearest our goal).
+      const bool by_line = config_.mark_at_by_line && !assigner_.Zones(w.ball.pos).empty();
       const std::optional<Vector2D> spot =
-          config_.mark_in_defence ? MarkSpot(ctx, phase) : std::nullopt;
+          config_.mark_in_defence || by_line ? MarkSpot(ctx, phase) : std::nullopt;
       if (spot) {
         target = *spot;
         thr = 0.5;

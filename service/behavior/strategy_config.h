@@ -133,6 +133,14 @@ struct StrategyConfig {
   // clears near our goal, the search for the attack). Far below the
   // pitch: the chain everywhere.
   double chain_min_x = -1000.0;
+  // With mark_in_defence off: mark (zones first, then the opponents
+  // nearest our goal: ProximityAssigner) only while the ball is wide near
+  // our by-line (ProximityAssignerOptions::zone_ball_x / zone_ball_abs_y).
+  // Session 19: in 22 of 26 goals against, one of helios-base's last
+  // eight touches was there (20 at x < -44, |y| > 15: a winger at our
+  // by-line corner, then a pass or dribble inside to a forward 5-15 m out
+  // whom the formation homes left free).
+  bool mark_at_by_line = false;
 };
 
 }  // namespace ss2d

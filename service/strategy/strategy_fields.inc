@@ -214,6 +214,7 @@ SS2D_STRATEGY_FIELD(team, intercept_small_turn_dash_angle, intercept_small_turn_
 SS2D_STRATEGY_FIELD(team, chain_pressed_hold_dist, chain_pressed_hold_dist)
 SS2D_STRATEGY_FIELD(team, mark_in_defence, mark_in_defence)
 SS2D_STRATEGY_FIELD(team, chain_min_x, chain_min_x)
+SS2D_STRATEGY_FIELD(team, mark_at_by_line, mark_at_by_line)
 SS2D_CHAIN_FIELD(shoot, max_depth, shoot.max_depth)
 SS2D_CHAIN_FIELD(shoot, max_dist, shoot.max_dist)
 SS2D_CHAIN_FIELD(shoot, points, shoot.points)

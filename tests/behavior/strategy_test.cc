@@ -7,6 +7,8 @@
 
 #include "service/behavior/chain_strategy.h"
 #include "service/behavior/strategy_factory.h"
+#include "service/behavior/team/defensive_assigner.h"
+#include "service/behavior/team/dynamic_formation.h"
 #include "tests/behavior/behavior_test_util.h"
 
 namespace ss2d {
@@ -205,6 +207,65 @@ TEST(ChainStrategyTest, AttentionToTheHolderIsSentWhenItChanges) {
   auto plain = MakeStrategy("rules", config);
   w.ball.pos = {10.0, 0.0};
   EXPECT_FALSE(plain->Decide(w, mp, {}, nullptr).attention_to.has_value());
+}
+
+TEST(ChainStrategyTest, MarksOnlyWithTheBallAtOurByLine) {
+  // Their winger has the ball at our by-line corner; their forward waits
+  // free near our far post (session 19: a pass across to him scored).
+  // With team.mark_at_by_line the field player the assigner gives him
+  // runs to his goal-side mark spot; without it, and with the ball
+  // elsewhere, that player keeps to his formation home.
+  const MatchParams mp = DefaultParams();
+  const ServerParam& sp = mp.server;
+  const Vector2D corner_ball(-50.0, 22.0);
+  const Vector2D forward(-45.0, -6.0);
+  auto world_for = [&](const Vector2D& ball, int self_unum, const Vector2D& self_pos) {
+    WorldState w = PlayOn(self_unum, self_pos, 180.0, ball);
+    w.opponents.push_back(Player(false, 9, ball + Vector2D(-0.6, 0.4), -90.0));
+    w.opponents.push_back(Player(false, 10, forward, 0.0));
+    w.opponents.push_back(Player(false, 1, {50.0, 0.0}, 180.0));
+    // A teammate presses the winger (he is the chaser).
+    if (self_unum != 3) w.teammates.push_back(Player(true, 3, ball + Vector2D(1.0, -1.0), 90.0));
+    return w;
+  };
+  // The marker and his spot, as the assigner sees them.
+  const ProximityAssigner assigner;
+  ASSERT_FALSE(assigner.Zones(corner_ball).empty());
+  const DynamicFormation formation;
+  const WorldState probe = world_for(corner_ball, 2, {-40.0, 0.0});
+  TeamHomes homes{};
+  for (int u = 1; u <= 11; ++u) {
+    homes[static_cast<size_t>(u)] = formation.Home(u, probe, TeamPhase::kDefend, sp);
+  }
+  const MarkAssignment marks = assigner.Assign(probe, homes, /*chaser_unum=*/3, sp);
+  int marker = 0;
+  for (int u = 2; u <= 11; ++u) {
+    if (marks.opponent[static_cast<size_t>(u)] == 1) marker = u;
+  }
+  ASSERT_GT(marker, 0);
+  const Vector2D spot = marks.spot[static_cast<size_t>(marker)];
+  const Vector2D home = homes[static_cast<size_t>(marker)];
+  ASSERT_GT(home.Dist(spot), 3.0);
+  // 20 cycles from his home (the ball and the opponents stay).
+  auto run = [&](bool option, const Vector2D& ball) {
+    StrategyConfig config;
+    config.mark_at_by_line = option;
+    config.press_x = -60.0;  // one chaser (teammate 3), not a second one
+    auto strategy = MakeStrategy("rules", config);
+    WorldState w = world_for(ball, marker, home);
+    for (int t = 0; t < 20; ++t) {
+      const PlayerCommands c = strategy->Decide(w, mp, {}, nullptr);
+      testing_util::Step(mp, c.body, &w);
+      w.ball.pos = ball;
+      w.ball.vel = Vector2D();
+    }
+    return w.self.pos;
+  };
+  EXPECT_LT(run(true, corner_ball).Dist(spot), 1.0);
+  EXPECT_GT(run(false, corner_ball).Dist(spot), 2.0);
+  // The ball in midfield: no marking, the option changes nothing.
+  const Vector2D mid_ball(-10.0, 22.0);
+  EXPECT_LT(run(true, mid_ball).Dist(run(false, mid_ball)), 1e-9);
 }
 
 }  // namespace
