@@ -42,6 +42,7 @@ configMapGenerator:
       - strategies/rules_cross_front.textproto
       - strategies/rules_through.textproto
       - strategies/rules_mark_by_line.textproto
+      - strategies/rules_mark_by_line_press.textproto
       - strategies/chain_attack.textproto
       - strategies/chain_front.textproto
       - strategies/chain_stay.textproto

@@ -135,8 +135,8 @@ bool ChainStrategy::ShouldIntercept(const DecisionContext& ctx) const {
   }
   // Press with a second player when they get the ball in our third
   // (unless that player blocks the shot lane: PressOptions::shot_zone_abs_y).
-  if (w.ball.pos.x < config_.press_x && ctx.TheirCycles() < ctx.OurCycles() &&
-      press_.Role(ctx) != PressRole::kBlock) {
+  if (w.ball.pos.x < config_.press_x && std::fabs(w.ball.pos.y) < config_.press_max_abs_y &&
+      ctx.TheirCycles() < ctx.OurCycles() && press_.Role(ctx) != PressRole::kBlock) {
     int faster = 0;
     const auto& tm = ctx.intercept().teammates();
     for (size_t i = 0; i < w.teammates.size() && i < tm.size(); ++i) {

@@ -141,6 +141,11 @@ struct StrategyConfig {
   // by-line corner, then a pass or dribble inside to a forward 5-15 m out
   // whom the formation homes left free).
   bool mark_at_by_line = false;
+  // The second chaser of press_x only while the ball is within this of
+  // the pitch's long axis (metres; 20.16: the penalty area's width). In
+  // the goals of session 19 two of ours followed their winger along our
+  // by-line while his pass went inside. Large: everywhere below press_x.
+  double press_max_abs_y = 1000.0;
 };
 
 }  // namespace ss2d

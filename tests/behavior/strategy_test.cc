@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <string>
 
 #include "service/behavior/chain_strategy.h"
 #include "service/behavior/strategy_factory.h"
@@ -266,6 +267,29 @@ TEST(ChainStrategyTest, MarksOnlyWithTheBallAtOurByLine) {
   // The ball in midfield: no marking, the option changes nothing.
   const Vector2D mid_ball(-10.0, 22.0);
   EXPECT_LT(run(true, mid_ball).Dist(run(false, mid_ball)), 1e-9);
+}
+
+TEST(ChainStrategyTest, SecondChaserOnlyWithinPressMaxAbsY) {
+  // Their winger has the ball at our by-line corner and teammate 3 presses
+  // him. Below press_x a second of ours goes too; with press_max_abs_y at
+  // the penalty area's width he does not while the ball is wider, and
+  // still does with the ball inside that width.
+  const MatchParams mp = DefaultParams();
+  auto intent = [&](double max_abs_y, const Vector2D& ball) {
+    WorldState w = PlayOn(2, {-44.0, 4.4}, 180.0, ball);
+    w.opponents.push_back(Player(false, 9, ball + Vector2D(-0.6, 0.4), -90.0));
+    w.opponents.push_back(Player(false, 1, {50.0, 0.0}, 180.0));
+    w.teammates.push_back(Player(true, 3, ball + Vector2D(1.0, -1.0), 90.0));
+    StrategyConfig config;
+    config.press_max_abs_y = max_abs_y;
+    DecisionStats stats;
+    MakeStrategy("rules", config)->Decide(w, mp, {}, &stats);
+    return std::string(stats.intent);
+  };
+  const Vector2D corner(-50.0, 22.0);
+  ASSERT_EQ(intent(1000.0, corner), "intercept");
+  EXPECT_NE(intent(20.16, corner), "intercept");
+  EXPECT_EQ(intent(20.16, Vector2D(-47.0, 12.0)), "intercept");
 }
 
 }  // namespace
