@@ -17,6 +17,10 @@ One line per argument, summed over its finished matches (incomplete.rcg is skipp
                  play_on, by the next kick being a teammate's), how many of
                  them were received in the opponents' third and their mean
                  length (kicker's to receiver's position)
+  tackles        per match and third (where the ball was), our tackles that
+                 won the ball (its velocity changed beyond its decay), by who
+                 touched it next (a kick or tackle in a later cycle) or
+                 whether a restart came first
 
 When a match directory holds a world trace (WORLD_TRACE=1: m01/trace/*.jsonl), the
 line after it counts how our possessions ended: the opponent's first kick or tackle
@@ -84,12 +88,17 @@ def match_stats(rcg, intents, s):
     last_ours = None
     prev_pos = {}
     prev_ball = None
+    prev_vel = None
     last_kick = None  # (side, unum, x, y) of the last kick in play_on
+    tackle = None  # (third, cycle) of our last successful tackle, until the next touch
     with open(rcg, errors='ignore') as f:
         for line in f:
             if line.startswith('(playmode'):
                 mode = line.split()[2].rstrip(')')
                 last_kick = None
+                if tackle:
+                    s['tackle_%s_restart' % tackle[0]] += 1
+                    tackle = None
                 if mode == 'goal_l':
                     s['gf'] += 1
                 elif mode == 'goal_r':
@@ -112,6 +121,8 @@ def match_stats(rcg, intents, s):
                 in_shot = side
             if cur and cur[0] == 'l' and bx > THIRD:
                 cur[2] = True
+            cycle = int(line.split()[1])
+            touch_sides = []
             pos = {}
             for m in PLAYER.finditer(line):
                 key = (m.group(1), int(m.group(2)))
@@ -124,6 +135,16 @@ def match_stats(rcg, intents, s):
                 prev[key] = (kicks, tackles)
                 if not play_on:
                     continue
+                if acted:
+                    # A tackle that changed the ball's velocity beyond its
+                    # decay succeeded (a failed one leaves the ball alone).
+                    won = (not kicked and key[0] == 'l' and prev_vel is not None and
+                           math.hypot(vx - prev_vel[0] * DECAY, vy - prev_vel[1] * DECAY) > 0.3)
+                    if won and tackle is None:
+                        tx = prev_ball[0] if prev_ball else bx
+                        tackle = ('att' if tx > THIRD else 'def' if tx < -THIRD else 'mid', cycle)
+                    elif tackle and cycle > tackle[1]:
+                        touch_sides.append(key[0])
                 if kicked and (cur is None or cur[0] != key[0]):
                     if cur and cur[0] == 'l':
                         s['poss'] += 1
@@ -156,8 +177,12 @@ def match_stats(rcg, intents, s):
                             break
                     s['loss'][(how, intent)] += 1
                     last_ours = None
+            if tackle and touch_sides:
+                s['tackle_%s_%s' % (tackle[0], 'ours' if touch_sides[0] == 'l' else 'theirs')] += 1
+                tackle = None
             prev_pos = pos
             prev_ball = (bx, by)
+            prev_vel = (vx, vy)
 
 
 def run(arg):
@@ -186,6 +211,11 @@ def run(arg):
     print('  passes/match us %.1f (%.1f in their third, %.1f m) them %.1f (%.1f in our third, %.1f m)' % (
         s['pass_us'] / n, s['pass_att_us'] / n, s['pass_len_us'] / max(s['pass_us'], 1),
         s['pass_them'] / n, s['pass_att_them'] / n, s['pass_len_them'] / max(s['pass_them'], 1)))
+    print('  our won tackles/match (next touch ours / theirs / a restart): ' + ', '.join(
+        '%s %.1f / %.1f / %.1f' % (third, s['tackle_%s_ours' % third] / n,
+                                   s['tackle_%s_theirs' % third] / n,
+                                   s['tackle_%s_restart' % third] / n)
+        for third in ('def', 'mid', 'att')))
     if traced:
         losses = sorted(s['loss'].items(), key=lambda kv: -kv[1])
         print('  possessions lost per match: ' + ', '.join(
