@@ -1118,19 +1118,32 @@ TEST_F(PlannerTest, ThroughPassesGoBehindTheirLineOnlyForAnOnsideReceiver) {
   EXPECT_NEAR(t->target.y, p->target.y, 1e-9);
 }
 
-TEST_F(PlannerTest, ChainHandsAPressedHoldToTheRules) {
-  // Pressed from the front in midfield, nobody to pass to: the chain holds
-  // (its clear is for our third only); with chain_pressed_hold_dist the
-  // rules decide instead and never hold with the opponent that near.
+// The chain scored as agent2d scores it (no risk term, opponents stay).
+chain::ChainConfig StayChainConfig() {
   chain::ChainConfig config;
   config.evaluator.risk_weight = 0.0;
   config.opponents.mode = chain::SimpleOpponentPredictor::Mode::kStay;
+  return config;
+}
+
+// Our 7 with the ball at the halfway line, pressed from the front and both
+// sides, nobody to pass to.
+WorldState PressedInMidfield() {
   WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
   w.opponents.push_back(Player(false, 6, {2.0, 0.0}, 180.0));
   w.opponents.push_back(Player(false, 7, {2.5, 1.5}, 180.0));
   w.opponents.push_back(Player(false, 8, {2.5, -1.5}, 180.0));
   w.opponents.push_back(Player(false, 9, {0.5, 2.0}, -90.0));
   w.opponents.push_back(Player(false, 10, {0.5, -2.0}, 90.0));
+  return w;
+}
+
+TEST_F(PlannerTest, ChainHandsAPressedHoldToTheRules) {
+  // Pressed from the front in midfield, nobody to pass to: the chain holds
+  // (its clear is for our third only); with chain_pressed_hold_dist the
+  // rules decide instead and never hold with the opponent that near.
+  const chain::ChainConfig config = StayChainConfig();
+  WorldState w = PressedInMidfield();
   DecisionContext ctx(w, models_);
   ChainOnBallPlanner plain(config, RuleBasedPlannerOptions{});
   const OnBallAction held = plain.Plan(ctx, {});
@@ -1151,15 +1164,8 @@ TEST_F(PlannerTest, ChainLeavesTheBallBehindItsLineToTheRules) {
   // The pressed midfield state above, where the chain holds and the rules
   // do not: with the rules line ahead of the ball the rules decide, with
   // it behind the ball the chain does.
-  chain::ChainConfig config;
-  config.evaluator.risk_weight = 0.0;
-  config.opponents.mode = chain::SimpleOpponentPredictor::Mode::kStay;
-  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
-  w.opponents.push_back(Player(false, 6, {2.0, 0.0}, 180.0));
-  w.opponents.push_back(Player(false, 7, {2.5, 1.5}, 180.0));
-  w.opponents.push_back(Player(false, 8, {2.5, -1.5}, 180.0));
-  w.opponents.push_back(Player(false, 9, {0.5, 2.0}, -90.0));
-  w.opponents.push_back(Player(false, 10, {0.5, -2.0}, 90.0));
+  const chain::ChainConfig config = StayChainConfig();
+  WorldState w = PressedInMidfield();
   DecisionContext ctx(w, models_);
   ChainOnBallPlanner behind(config, RuleBasedPlannerOptions{});
   behind.set_rules_below_x(-1.0);
