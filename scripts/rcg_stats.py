@@ -9,6 +9,7 @@ One line per argument, summed over its finished matches (incomplete.rcg is skipp
   att / def      share of the play_on cycles with the ball in their / our third
                  (|x| > 17.5 m)
   poss/match     our possessions: runs of our kicks in play_on until their kick
+                 (a step in which both sides kicked does not end one)
   kicks/poss     our kicks per possession
   reach-att      share of our possessions in which the ball got into their third
   shots          balls of either side heading into the goal mouth (|y| < 7.01 at
@@ -18,14 +19,25 @@ One line per argument, summed over its finished matches (incomplete.rcg is skipp
                  them were received in the opponents' third and their mean
                  length (kicker's to receiver's position)
   tackles        per match and third (where the ball was), our tackles that
-                 won the ball (its velocity changed beyond its decay), by who
+                 reached the ball (the player's TACKLE flag without
+                 TACKLE_FAULT; before session 20: the ball's velocity changed
+                 beyond its decay, which a kick of theirs in the same step
+                 also did), by who
                  touched it next (a kick or tackle in a later cycle) or
                  whether a restart came first
+  kick duels     per match and third, the play_on steps in which players of
+                 both sides kicked (the server adds the kicks up), and who
+                 won each run of them: the side that touched the ball next
+                 alone, or a restart. Before session 20 this script counted
+                 such a step as our possession lost to a "steal" (their kick
+                 is read after ours), which made the "steal clear" figures of
+                 earlier sessions (16-26 a match) mostly duels; possessions
+                 per match fell from 54-60 to 33-37 with the fix.
 
 When a match directory holds a world trace (WORLD_TRACE=1: m01/trace/*.jsonl), the
 line after it counts how our possessions ended: the opponent's first kick or tackle
 after ours came with the ball at one of our players' feet ("steal", within 1.1 m the
-cycle before) or as a free ball, by the on-ball intent of our last kicker ("tackle"
+cycle before), as a free ball, or after a duel ("duel"), by the on-ball intent of our last kicker ("tackle"
 when our last touch was a tackle; before session 19 this script read the move count
 where the tackle count is, so tackles were not touches and the figures of earlier
 sessions leave them out).
@@ -88,14 +100,17 @@ def match_stats(rcg, intents, s):
     last_ours = None
     prev_pos = {}
     prev_ball = None
-    prev_vel = None
     last_kick = None  # (side, unum, x, y) of the last kick in play_on
     tackle = None  # (third, cycle) of our last successful tackle, until the next touch
+    duel = None  # the third of an undecided duel (both sides kicked in one step)
     with open(rcg, errors='ignore') as f:
         for line in f:
             if line.startswith('(playmode'):
                 mode = line.split()[2].rstrip(')')
                 last_kick = None
+                if duel is not None:
+                    s['duel_%s_restart' % duel] += 1
+                    duel = None
                 if tackle:
                     s['tackle_%s_restart' % tackle[0]] += 1
                     tackle = None
@@ -124,22 +139,39 @@ def match_stats(rcg, intents, s):
             cycle = int(line.split()[1])
             touch_sides = []
             pos = {}
+            rows = []
             for m in PLAYER.finditer(line):
                 key = (m.group(1), int(m.group(2)))
                 # (c kick dash turn catch move turn_neck change_view say
-                # tackle ...): groups 9 and 10 are the kick and tackle counts.
+                # tackle ...): groups 9 and 10 are the kick and tackle counts
+                # (the kick count counts kicks that reached the ball only).
                 kicks, tackles = int(m.group(9)), int(m.group(10))
                 pos[key] = (float(m.group(5)), float(m.group(6)))
                 kicked = key in prev and kicks > prev[key][0]
                 acted = key in prev and (kicked or tackles > prev[key][1])
                 prev[key] = (kicks, tackles)
-                if not play_on:
+                # The player's state flags: TACKLE (0x1000) without
+                # TACKLE_FAULT (0x2000) is a tackle that reached the ball.
+                state = int(m.group(4), 16)
+                tackled = acted and not kicked and state & 0x1000 and not state & 0x2000
+                rows.append((key, kicked, acted, bool(tackled)))
+            third = 'att' if bx > THIRD else 'def' if bx < -THIRD else 'mid'
+            # Both sides kicked in this step: the server adds the two kicks
+            # up, so neither side lost the ball here; the duel is decided by
+            # the next cycle in which one side alone touches it.
+            kick_sides = {key[0] for key, kicked, _, _ in rows if kicked}
+            duel_now = play_on and len(kick_sides) == 2
+            if duel_now:
+                s['duel_%s' % third] += 1
+                if duel is None:
+                    duel = third
+            elif play_on and duel is not None and kick_sides:
+                s['duel_%s_%s' % (duel, 'ours' if 'l' in kick_sides else 'theirs')] += 1
+            for key, kicked, acted, tackled in rows:
+                if not play_on or duel_now:
                     continue
                 if acted:
-                    # A tackle that changed the ball's velocity beyond its
-                    # decay succeeded (a failed one leaves the ball alone).
-                    won = (not kicked and key[0] == 'l' and prev_vel is not None and
-                           math.hypot(vx - prev_vel[0] * DECAY, vy - prev_vel[1] * DECAY) > 0.3)
+                    won = tackled and key[0] == 'l'
                     if won and tackle is None:
                         tx = prev_ball[0] if prev_ball else bx
                         tackle = ('att' if tx > THIRD else 'def' if tx < -THIRD else 'mid', cycle)
@@ -169,7 +201,7 @@ def match_stats(rcg, intents, s):
                 elif last_ours is not None:
                     near = min((math.dist(prev_ball, p) for k, p in prev_pos.items() if k[0] == 'l'),
                                default=99.0) if prev_ball else 99.0
-                    how = 'steal' if near < 1.1 else 'free'
+                    how = 'duel' if duel is not None else 'steal' if near < 1.1 else 'free'
                     intent = '?' if last_ours[2] else 'tackle'
                     for c in range(last_ours[0] - 1, last_ours[0] - 4, -1):
                         if (c, last_ours[1]) in intents:
@@ -177,12 +209,13 @@ def match_stats(rcg, intents, s):
                             break
                     s['loss'][(how, intent)] += 1
                     last_ours = None
+            if play_on and not duel_now and kick_sides:
+                duel = None
             if tackle and touch_sides:
                 s['tackle_%s_%s' % (tackle[0], 'ours' if touch_sides[0] == 'l' else 'theirs')] += 1
                 tackle = None
             prev_pos = pos
             prev_ball = (bx, by)
-            prev_vel = (vx, vy)
 
 
 def run(arg):
@@ -216,6 +249,11 @@ def run(arg):
                                    s['tackle_%s_theirs' % third] / n,
                                    s['tackle_%s_restart' % third] / n)
         for third in ('def', 'mid', 'att')))
+    print('  kick duels/match (steps in which both sides kicked; won by ours / theirs / a restart): ' +
+          ', '.join('%s %.1f (%.1f / %.1f / %.1f)' % (
+              third, s['duel_%s' % third] / n, s['duel_%s_ours' % third] / n,
+              s['duel_%s_theirs' % third] / n, s['duel_%s_restart' % third] / n)
+              for third in ('def', 'mid', 'att')))
     if traced:
         losses = sorted(s['loss'].items(), key=lambda kv: -kv[1])
         print('  possessions lost per match: ' + ', '.join(
