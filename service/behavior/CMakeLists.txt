@@ -22,6 +22,7 @@ set(SS2D_BEHAVIOR_SRCS
   team/rule_based_planner.cc
   team/on_ball_executor.cc
   team/off_ball_movement.cc
+  team/cutback_support.cc
   team/defensive_assigner.cc
   team/set_play.cc
   team/goalie.cc

@@ -27,6 +27,7 @@ ChainStrategy::ChainStrategy(const StrategyConfig& config, std::unique_ptr<OnBal
       set_play_(config.set_play),
       stamina_(config.stamina),
       support_(config.support),
+      cutback_(config.support),
       assigner_(config.marking),
       press_(config.press),
       goalie_(config.goalie),
@@ -201,7 +202,13 @@ BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
         if (fastest >= 0 && static_cast<size_t>(fastest) < it.teammates().size()) {
           ball_at = it.teammates()[static_cast<size_t>(fastest)].ball_pos;
         }
-        target = support_.SupportTarget(ctx, home, ball_at);
+        if (auto spot = cutback_.Target(ctx, ball_at, fastest)) {
+          search_stats_.intent = "support_cutback";
+          target = *spot;
+          urgency = RunUrgency::kCritical;
+        } else {
+          target = support_.SupportTarget(ctx, home, ball_at);
+        }
       }
     } else if (phase == TeamPhase::kDefend) {
       // Marks everywhere in defence, or only while the ball is wide at our

@@ -4,7 +4,8 @@
 //   on the ball        OnBallPlanner (chain first action, or rules) ->
 //                      OnBallExecutor (kick planner, dribble, hold)
 //   off the ball       DynamicFormation homes; SupportPositioner
-//                      (OffBallMovement) in attack; ProximityAssigner
+//                      (OffBallMovement) in attack, CutbackSupport with
+//                      the ball wide at their by-line; ProximityAssigner
 //                      (DefensiveAssigner) marking in defence;
 //                      InterceptSkill for the fastest of us; PressPolicy
 //                      block of the dribble lane by the second; tackles
@@ -29,6 +30,7 @@
 #include "service/behavior/skills/decision_context.h"
 #include "service/behavior/strategy.h"
 #include "service/behavior/strategy_config.h"
+#include "service/behavior/team/cutback_support.h"
 #include "service/behavior/team/on_ball_executor.h"
 #include "service/behavior/team/on_ball_planner.h"
 #include "service/behavior/team/team_decisions.h"
@@ -79,6 +81,7 @@ class ChainStrategy : public Strategy {
   SetPlay set_play_;
   StaminaPolicy stamina_;
   SupportPositioner support_;
+  CutbackSupport cutback_;
   ProximityAssigner assigner_;
   PressPolicy press_;
   Goalie goalie_;

@@ -269,6 +269,38 @@ TEST(ChainStrategyTest, MarksOnlyWithTheBallAtOurByLine) {
   EXPECT_LT(run(true, mid_ball).Dist(run(false, mid_ball)), 1e-9);
 }
 
+TEST(ChainStrategyTest, RunsToTheCutbackSpotWhileOurBallIsWideAtTheirByLine) {
+  // Our winger 9 holds the ball wide at their by-line; midfielder 8 is the
+  // nearest to the cut-back spot. With support.cutback_min_ball_x he runs
+  // there in 15 cycles (intent support_cutback); without it he does not.
+  const MatchParams mp = DefaultParams();
+  const Vector2D ball(45.0, 24.0);
+  auto run = [&](double min_ball_x, std::string* intent) {
+    StrategyConfig config;
+    config.support.cutback_min_ball_x = min_ball_x;
+    auto strategy = MakeStrategy("rules", config);
+    WorldState w = PlayOn(8, {28.0, 12.0}, 0.0, ball);
+    w.offside_line_x = 48.0;
+    w.teammates.push_back(Player(true, 9, ball + Vector2D(-0.5, 0.0), 0.0));
+    w.opponents.push_back(Player(false, 1, {51.0, 0.0}, 180.0));
+    for (int t = 0; t < 15; ++t) {
+      DecisionStats stats;
+      const PlayerCommands c = strategy->Decide(w, mp, {}, &stats);
+      if (t == 0) *intent = stats.intent;
+      testing_util::Step(mp, c.body, &w);
+      w.ball.pos = ball;
+      w.ball.vel = Vector2D();
+    }
+    return w.self.pos;
+  };
+  const Vector2D spot(35.0, 24.0 * SupportOptions().cutback_y_share);
+  std::string on_intent, off_intent;
+  EXPECT_LT(run(30.0, &on_intent).Dist(spot), 1.0);
+  EXPECT_EQ(on_intent, "support_cutback");
+  EXPECT_GT(run(1000.0, &off_intent).Dist(spot), 2.0);
+  EXPECT_EQ(off_intent, "position");
+}
+
 TEST(ChainStrategyTest, SecondChaserOnlyWithinPressMaxAbsY) {
   // Their winger has the ball at our by-line corner and teammate 3 presses
   // him. Below press_x a second of ours goes too; with press_max_abs_y at

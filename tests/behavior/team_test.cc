@@ -5,11 +5,14 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "service/behavior/skills/decision_context.h"
 #include "service/behavior/strategy_config.h"
 #include "service/behavior/strategy_factory.h"
 #include "service/behavior/team/chain_on_ball_planner.h"
+#include "service/behavior/team/cutback_support.h"
 #include "service/behavior/team/defensive_assigner.h"
 #include "service/behavior/team/dynamic_formation.h"
 #include "service/behavior/team/goalie.h"
@@ -618,6 +621,52 @@ TEST(SupportTest, MovesOutOfABlockedLaneAndStaysOnside) {
   const Vector2D t = s.SupportTarget(ctx, home, w.ball.pos);
   EXPECT_LE(t.x, w.offside_line_x - 1.0 + 1e-9);
   EXPECT_GT(t.Dist(home), 1.0);
+}
+
+TEST(CutbackSupportTest, SendsTheNearestMidfieldersToTheSpotsBehindAWideBall) {
+  // Our winger 9 has the ball wide at their by-line. The nearest of the
+  // unums 6-11 to each spot takes it: 8 the cut-back spot (back 2, nearer,
+  // is a defender), 10 the far side of the penalty spot; 7 none.
+  const MatchParams mp = DefaultParams();
+  SkillModels models(mp);
+  SupportOptions o;
+  o.cutback_min_ball_x = 30.0;
+  const CutbackSupport cutback(o);
+  const Vector2D ball(45.0, 24.0);
+  const std::vector<std::pair<int, Vector2D>> team = {
+      {9, ball}, {8, {33.0, 10.0}}, {10, {40.0, 2.0}}, {7, {25.0, 15.0}}, {2, {34.0, 9.0}}};
+  auto world_of = [&](int self_unum, double offside_line_x) {
+    WorldState w;
+    for (const auto& [unum, pos] : team) {
+      if (unum == self_unum) w = PlayOn(unum, pos, 0.0, ball);
+    }
+    for (const auto& [unum, pos] : team) {
+      if (unum != self_unum) w.teammates.push_back(Player(true, unum, pos));
+    }
+    w.offside_line_x = offside_line_x;
+    return w;
+  };
+  auto target = [&](int self_unum, double offside_line_x = 48.0) {
+    const WorldState w = world_of(self_unum, offside_line_x);
+    DecisionContext ctx(w, models);
+    return cutback.Target(ctx, ball, /*receiver_index=*/0);
+  };
+  const Vector2D cut(35.0, 24.0 * o.cutback_y_share);
+  const Vector2D far(o.cutback_far_x, -o.cutback_far_abs_y);
+  ASSERT_TRUE(target(8).has_value());
+  EXPECT_LT(target(8)->Dist(cut), 1e-9);
+  ASSERT_TRUE(target(10).has_value());
+  EXPECT_LT(target(10)->Dist(far), 1e-9);
+  EXPECT_FALSE(target(7).has_value());
+  EXPECT_FALSE(target(2).has_value());  // a back never goes
+  // Onside: the far spot comes back to the offside line less the margin.
+  ASSERT_TRUE(target(10, 38.0).has_value());
+  EXPECT_NEAR(target(10, 38.0)->x, 38.0 - o.offside_margin, 1e-9);
+  // Not with the ball central, short of min_ball_x, or with the defaults.
+  const WorldState w = world_of(8, 48.0);
+  EXPECT_TRUE(cutback.Spots(w, mp.server, {45.0, 8.0}).empty());
+  EXPECT_TRUE(cutback.Spots(w, mp.server, {25.0, 24.0}).empty());
+  EXPECT_TRUE(CutbackSupport().Spots(w, mp.server, ball).empty());
 }
 
 class PlannerTest : public ::testing::Test {

@@ -37,6 +37,23 @@ struct SupportOptions {
   double lane_cap = 6.0;
   double progress_weight = 0.15;
   double home_weight = 0.25;
+  // Cut-back support (CutbackSupport): while we attack with the ball at
+  // x >= cutback_min_ball_x and |y| >= cutback_min_ball_abs_y (wide at
+  // their by-line), the midfielder, winger or forward (unums 6-11, not the
+  // ball's receiver) nearest each spot runs to it: the cut-back spot (ball
+  // x - cutback_back_dist, ball y * cutback_y_share), then, with
+  // cutback_supporters 2, the far side of the penalty spot (cutback_far_x,
+  // cutback_far_abs_y across from the ball's side). Session 20: with the
+  // ball at x > 30, |y| > 15 (92-142 of our on-ball decisions a match, 4 a
+  // match nearer the middle) the holder had 0.07 teammates within 15 m.
+  // Beyond the pitch = off.
+  double cutback_min_ball_x = 1000.0;
+  double cutback_min_ball_abs_y = 12.0;
+  double cutback_back_dist = 10.0;
+  double cutback_y_share = 0.3;
+  int cutback_supporters = 2;
+  double cutback_far_x = 41.5;
+  double cutback_far_abs_y = 4.0;
 };
 
 class SupportPositioner : public OffBallMovement {
