@@ -25,6 +25,10 @@ One line per argument, summed over its finished matches (incomplete.rcg is skipp
                  also did), by who
                  touched it next (a kick or tackle in a later cycle) or
                  whether a restart came first
+  corner         per match and side, the possessions with a kick in the by-line
+                 corner zone of the goal attacked (x > 30, |y| > 15), the share of
+                 them with a later kick in the middle of the penalty area
+                 (x > 36, |y| < 15), with a shot, and the goals scored in them
   kick duels     per match and third, the play_on steps in which players of
                  both sides kicked (the server adds the kicks up), and who
                  won each run of them: the side that touched the ball next
@@ -56,6 +60,11 @@ PLAYER = re.compile(
 BALL = re.compile(r'\(\(b\) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+) ([-\d.e]+)\)')
 THIRD = 17.5
 GOAL_X = 52.5
+# The attacking side's by-line corner zones and the middle of the penalty
+# area in front of that goal (metres, toward the attacked goal).
+CORNER_X = 30.0
+CORNER_ABS_Y = 15.0
+BOX_X = 36.0
 GOAL_HALF = 7.01
 DECAY = 0.94
 
@@ -95,7 +104,13 @@ def load_intents(match_dir):
 def match_stats(rcg, intents, s):
     prev = {}
     mode = ''
-    cur = None  # [side, kicks, reached their third]
+    cur = None  # [side, kicks, reached their third, corner, then box, then shot]
+
+    def end_possession():
+        if cur and cur[3]:
+            s['corner_' + cur[0]] += 1
+            s['corner_box_' + cur[0]] += cur[4]
+            s['corner_shot_' + cur[0]] += cur[5]
     in_shot = None
     last_ours = None
     prev_pos = {}
@@ -118,6 +133,8 @@ def match_stats(rcg, intents, s):
                     s['gf'] += 1
                 elif mode == 'goal_r':
                     s['ga'] += 1
+                if mode in ('goal_l', 'goal_r') and cur and cur[0] == mode[-1] and cur[3]:
+                    s['corner_goal_' + cur[0]] += 1
                 continue
             if not line.startswith('(show'):
                 continue
@@ -133,6 +150,8 @@ def match_stats(rcg, intents, s):
                 side = shot_side(bx, by, vx, vy)
                 if side and side != in_shot:
                     s['shots_' + side] += 1
+                    if cur and cur[0] == ('l' if side == 'us' else 'r'):
+                        cur[5] = True
                 in_shot = side
             if cur and cur[0] == 'l' and bx > THIRD:
                 cur[2] = True
@@ -182,10 +201,16 @@ def match_stats(rcg, intents, s):
                         s['poss'] += 1
                         s['poss_kicks'] += cur[1]
                         s['poss_att'] += cur[2]
-                    cur = [key[0], 0, bx > THIRD]
+                    end_possession()
+                    cur = [key[0], 0, bx > THIRD, False, False, False]
                 if kicked:
                     cur[1] += 1
                     kx, ky = pos[key]
+                    ax = kx if key[0] == 'l' else -kx  # toward the kicker's attack
+                    if ax > CORNER_X and abs(ky) > CORNER_ABS_Y:
+                        cur[3] = True
+                    elif cur[3] and ax > BOX_X and abs(ky) < CORNER_ABS_Y:
+                        cur[4] = True
                     if last_kick and last_kick[0] == key[0] and last_kick[1] != key[1]:
                         side = 'us' if key[0] == 'l' else 'them'
                         s['pass_' + side] += 1
@@ -216,6 +241,7 @@ def match_stats(rcg, intents, s):
                 tackle = None
             prev_pos = pos
             prev_ball = (bx, by)
+    end_possession()
 
 
 def run(arg):
@@ -254,6 +280,14 @@ def run(arg):
               third, s['duel_%s' % third] / n, s['duel_%s_ours' % third] / n,
               s['duel_%s_theirs' % third] / n, s['duel_%s_restart' % third] / n)
               for third in ('def', 'mid', 'att')))
+    print('  possessions with a kick in the by-line corner (x > 30, |y| > 15 toward the goal '
+          'attacked)/match, then a kick at x > 36, |y| < 15 / a shot / goals: us %.1f (%.0f%% / %.0f%% / %d) '
+          'them %.1f (%.0f%% / %.0f%% / %d)' % tuple(
+              v for side in 'lr' for v in (
+                  s['corner_' + side] / n,
+                  100 * s['corner_box_' + side] / max(s['corner_' + side], 1),
+                  100 * s['corner_shot_' + side] / max(s['corner_' + side], 1),
+                  s['corner_goal_' + side])))
     if traced:
         losses = sorted(s['loss'].items(), key=lambda kv: -kv[1])
         print('  possessions lost per match: ' + ', '.join(
