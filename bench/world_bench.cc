@@ -2,16 +2,21 @@
 // one perception world-model update per cycle (sense_body + see + hear of
 // tests/data/player_v18_vs_helios.txt), one fullstate world-model update
 // per cycle (tests/data/player_v18_fullstate.txt), and the intercept table
-// for 22 players built on the perception estimate.
+// for 22 players built on the perception estimate; and the ball filter
+// alone on synthetic sees with the v18 focus point on the ball (what our
+// players send in a match; the transcript has no focus).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "client-agent/protocol/server_message_parser.h"
+#include "service/geom/angle.h"
 #include "service/physics/intercept_table.h"
 #include "service/world/fullstate_world_model.h"
+#include "service/world/perception/ball_tracker.h"
 #include "service/world/perception/perception_world_model.h"
 
 namespace ss2d {
@@ -147,6 +152,40 @@ void BM_InterceptTable22FromTranscript(benchmark::State& state) {
   state.SetLabel(std::to_string(worlds.size()) + " states");
 }
 BENCHMARK(BM_InterceptTable22FromTranscript);
+
+// One cycle of the ball filter: a step, then a see of a ball rolling past
+// the observer, quantized as rcssserver does with the focus point on the
+// ball (BallTracker::ObservedDist, then the 0.1 rounding; direction to the
+// degree; DistChg / DirChg to their steps).
+void BM_BallFilterFocusedSeePerCycle(benchmark::State& state) {
+  const ServerParam sp;
+  BallTracker tracker;
+  const Vector2D self(0.0, 0.0);
+  Vector2D ball(8.0, -6.0), vel(0.4, 0.3);
+  auto quantize = [](double v, double q) { return std::rint(v / q) * q; };
+  for (auto _ : state) {
+    tracker.Predict(sp, true);
+    ball += vel;
+    vel *= sp.ball_decay;
+    if (vel.Length() < 0.05) {
+      ball = Vector2D(8.0, -6.0);
+      vel = Vector2D(0.4, 0.3);
+    }
+    const Vector2D rel = ball - self;
+    const double d = rel.Length();
+    const Vector2D focus = ball + Vector2D(0.3, -0.2);
+    brain::v1::SeenBall seen;
+    seen.set_in_view(true);
+    seen.set_distance(quantize(BallTracker::ObservedDist(d, ball.Dist(focus), 0.1), 0.1));
+    seen.set_direction(std::rint(RadToDeg(std::atan2(rel.y, rel.x))));
+    const Vector2D e = rel / d;
+    seen.set_dist_change(d * quantize(vel.Dot(e) / d, 0.02));
+    seen.set_dir_change(quantize(RadToDeg((vel.y * e.x - vel.x * e.y) / d), 0.1));
+    tracker.OnSee(seen, self, 0.0, Vector2D(), sp, focus);
+    benchmark::DoNotOptimize(tracker);
+  }
+}
+BENCHMARK(BM_BallFilterFocusedSeePerCycle);
 
 }  // namespace
 }  // namespace ss2d

@@ -9,5 +9,6 @@ ss2d_test(world_perception_test
     replay_test.cc
     ball_filter_test.cc
     fast_random_test.cc
+    log_quantizer_test.cc
   DEPS ss2d_perception ss2d_protocol
   LABELS unit)

@@ -15,6 +15,7 @@ ss2d_library(ss2d_perception
     self_localizer.cc
     self_model.cc
     ball_tracker.cc
+    log_quantizer.cc
     player_tracker.cc
     say_codec.cc
     truth_substitution.cc

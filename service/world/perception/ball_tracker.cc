@@ -137,11 +137,10 @@ void BallTracker::Narrow(const brain::v1::SeenBall& ball, const Vector2D& self_p
     if (!focused) return true;
     // ObservedDist(dd, f, step) for the three dd below, with f's
     // quantization error taken once (the same arithmetic, in the same order).
-    constexpr double kEps = 1.0e-10;
     const double f = pos.Dist(focus);
-    const double f_err = f - std::exp(std::rint(std::log(f + kEps) / step) * step);
+    const double f_err = f - dist_quant_.Quantize(f);
     auto fits = [&](double dd) {
-      const double qd = std::exp(std::rint(std::log(dd + kEps) / step) * step);
+      const double qd = dist_quant_.Quantize(dd);
       constexpr double kHalfRound = 0.05 + 1e-6;
       return std::fabs(std::max(0.0, dd - (f_err + (dd - qd)) / 2.0) - reported) <= kHalfRound;
     };

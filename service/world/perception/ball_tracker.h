@@ -57,6 +57,7 @@
 #include "service/params/server_param.h"
 #include "service/physics/kick_model.h"
 #include "service/world/perception/fast_random.h"
+#include "service/world/perception/log_quantizer.h"
 #include "service/world/world_state.h"
 #include "ss2d/brain/v1/sensors.pb.h"
 
@@ -109,7 +110,8 @@ class BallTracker {
   static void QuantDistInterval(double reported, double step, double* lo, double* hi);
 
   BallTracker() : BallTracker(Options{}) {}
-  explicit BallTracker(const Options& options) : options_(options) {}
+  explicit BallTracker(const Options& options)
+      : options_(options), dist_quant_(options.dist_quant_step) {}
 
   void Reset() {
     state_ = BallState{};
@@ -181,6 +183,8 @@ class BallTracker {
               const Vector2D& self_vel, const Vector2D& focus, bool keep);
 
   Options options_;
+  // Q(x) of the see's distances at options_.dist_quant_step (Narrow).
+  LogQuantizer dist_quant_;
   std::vector<Sample> samples_;
   FastRandom rng_{20261213};
   BallState state_;
