@@ -44,8 +44,9 @@ configMapGenerator:
       - strategies/rules_mark_by_line.textproto
       - strategies/rules_mark_by_line_press.textproto
       - strategies/rules_by_line_block.textproto
-      - strategies/rules_pass_first.textproto
       - strategies/rules_cutback.textproto
+      - strategies/rules_cutback_cross.textproto
+      - strategies/rules_mark_by_line_cutback.textproto
       - strategies/chain_attack.textproto
       - strategies/chain_front.textproto
       - strategies/chain_stay.textproto
