@@ -45,8 +45,11 @@ struct SupportOptions {
   // cutback_supporters 2, the far side of the penalty spot (cutback_far_x,
   // cutback_far_abs_y across from the ball's side). Session 20: with the
   // ball at x > 30, |y| > 15 (92-142 of our on-ball decisions a match, 4 a
-  // match nearer the middle) the holder had 0.07 teammates within 15 m.
-  // Beyond the pitch = off.
+  // match nearer the middle) the holder had 0.07 teammates within 15 m;
+  // from x 30 (rules_cutback, 10 matches) 1.7 of ours stood in their box
+  // then, the holder passed 9.5 times a match from the corner, shot 0.4
+  // times a match and conceded 2.40 (the default 2.30 over 60). Beyond the
+  // pitch = off.
   double cutback_min_ball_x = 1000.0;
   double cutback_min_ball_abs_y = 12.0;
   double cutback_back_dist = 10.0;
