@@ -41,8 +41,8 @@ One line per argument, summed over its finished matches (incomplete.rcg is skipp
 When a match directory holds a world trace (WORLD_TRACE=1: m01/trace/*.jsonl), the
 line after it counts how our possessions ended: the opponent's first kick or tackle
 after ours came with the ball at one of our players' feet ("steal", within 1.1 m the
-cycle before), as a free ball, or after a duel ("duel"), by the on-ball intent of our last kicker ("tackle"
-when our last touch was a tackle; before session 19 this script read the move count
+cycle before), as a free ball, or after a duel ("duel"), by the on-ball intent of our
+last kicker ("tackle" when our last touch was a tackle; before session 19 this script read the move count
 where the tackle count is, so tackles were not touches and the figures of earlier
 sessions leave them out).
 """

@@ -66,9 +66,8 @@ void BallTracker::QuantDistInterval(double reported, double step, double* lo, do
 
 double BallTracker::ObservedDist(double d, double f, double step) {
   // rcssserver visualsenderplayer.cpp QuantizeObservation::calcDistImpl.
-  constexpr double kEps = 1.0e-10;
-  const double qd = std::exp(std::rint(std::log(d + kEps) / step) * step);
-  const double qf = std::exp(std::rint(std::log(f + kEps) / step) * step);
+  const double qd = LogQuantizer::Reference(d, step);
+  const double qf = LogQuantizer::Reference(f, step);
   return std::max(0.0, d - ((f - qf) + (d - qd)) / 2.0);
 }
 

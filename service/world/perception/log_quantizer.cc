@@ -20,7 +20,6 @@ LogQuantizer::LogQuantizer(double step) : step_(step) {
   const int hi = static_cast<int>(Level(kMaxX, step));
   // Levels lo+1 .. hi start inside the range; the edge of each is found by
   // bisection between the x of the previous level's start and kMaxX.
-  first_level_ = lo;
   edges_.push_back(kMinX);
   values_.push_back(std::exp(lo * step));
   for (int k = lo + 1; k <= hi; ++k) {

@@ -35,9 +35,9 @@ class LogQuantizer {
 
  private:
   double step_;
-  int first_level_ = 0;
-  // edges_[i]: the smallest x of level first_level_ + i; values_[i]: that
-  // level's value. Levels run up to the one that holds kMaxX.
+  // edges_[i]: the smallest x (from kMinX) of the i-th level at or above
+  // kMinX's; values_[i]: that level's value. Levels run up to the one that
+  // holds kMaxX.
   std::vector<double> edges_;
   std::vector<double> values_;
 };
