@@ -23,6 +23,7 @@ set(SS2D_BEHAVIOR_SRCS
   team/on_ball_executor.cc
   team/off_ball_movement.cc
   team/cutback_support.cc
+  team/channel_guard.cc
   team/defensive_assigner.cc
   team/set_play.cc
   team/goalie.cc

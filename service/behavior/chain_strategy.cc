@@ -29,6 +29,7 @@ ChainStrategy::ChainStrategy(const StrategyConfig& config, std::unique_ptr<OnBal
       support_(config.support),
       cutback_(config.support),
       assigner_(config.marking),
+      channel_(config.marking),
       press_(config.press),
       goalie_(config.goalie),
       executor_(config.kick, config.dribble, config.hold),
@@ -221,6 +222,12 @@ BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
         target = *spot;
         thr = 0.5;
         last_mark_spot_ = spot;
+      } else if (const std::optional<Vector2D> guard =
+                     channel_.Spot(w, unum, formation_.BackLineX(w, phase), home, sp)) {
+        search_stats_.intent = "mark_channel";
+        target = *guard;
+        thr = 0.5;
+        last_mark_spot_ = guard;
       }
       if (w.ball.pos.x < 0.0) urgency = RunUrgency::kCritical;
     }

@@ -6,7 +6,8 @@
 //   off the ball       DynamicFormation homes; SupportPositioner
 //                      (OffBallMovement) in attack, CutbackSupport with
 //                      the ball wide at their by-line; ProximityAssigner
-//                      (DefensiveAssigner) marking in defence;
+//                      (DefensiveAssigner) marking in defence, ChannelGuard
+//                      for the side backs;
 //                      InterceptSkill for the fastest of us; PressPolicy
 //                      block of the dribble lane by the second; tackles
 //   set plays          SetPlay (taker, wait), one-kick plans
@@ -30,6 +31,7 @@
 #include "service/behavior/skills/decision_context.h"
 #include "service/behavior/strategy.h"
 #include "service/behavior/strategy_config.h"
+#include "service/behavior/team/channel_guard.h"
 #include "service/behavior/team/cutback_support.h"
 #include "service/behavior/team/on_ball_executor.h"
 #include "service/behavior/team/on_ball_planner.h"
@@ -83,6 +85,7 @@ class ChainStrategy : public Strategy {
   SupportPositioner support_;
   CutbackSupport cutback_;
   ProximityAssigner assigner_;
+  ChannelGuard channel_;
   PressPolicy press_;
   Goalie goalie_;
   OnBallExecutor executor_;

@@ -301,6 +301,44 @@ TEST(ChainStrategyTest, RunsToTheCutbackSpotWhileOurBallIsWideAtTheirByLine) {
   EXPECT_EQ(off_intent, "position");
 }
 
+TEST(ChainStrategyTest, SideBackGuardsTheWingerInHisChannel) {
+  // Their midfielder has the ball at (-15, 18); their winger waits in our
+  // side back 5's channel at (-29, 27), level with our back line. With
+  // marking.channel_min_abs_y the side back runs goal-side of him (intent
+  // mark_channel) in 20 cycles; without it he keeps his home.
+  const MatchParams mp = DefaultParams();
+  const Vector2D ball(-15.0, 18.0);
+  const Vector2D winger(-29.0, 27.0);
+  auto run = [&](double min_abs_y, std::string* intent) {
+    StrategyConfig config;
+    config.marking.channel_min_abs_y = min_abs_y;
+    auto strategy = MakeStrategy("rules", config);
+    WorldState w = PlayOn(5, {-28.0, 18.0}, 180.0, ball);
+    w.opponents.push_back(Player(false, 8, ball + Vector2D(-0.6, 0.0), 180.0));
+    w.opponents.push_back(Player(false, 11, winger, 180.0));
+    w.opponents.push_back(Player(false, 1, {50.0, 0.0}, 180.0));
+    // 8 presses, 7 blocks the dribble lane.
+    w.teammates.push_back(Player(true, 8, ball + Vector2D(-1.5, -1.5), 0.0));
+    w.teammates.push_back(Player(true, 7, ball + Vector2D(-3.0, 1.0), 0.0));
+    for (int t = 0; t < 20; ++t) {
+      DecisionStats stats;
+      const PlayerCommands c = strategy->Decide(w, mp, {}, &stats);
+      if (t == 0) *intent = stats.intent;
+      testing_util::Step(mp, c.body, &w);
+      w.ball.pos = ball;
+      w.ball.vel = Vector2D();
+    }
+    return w.self.pos;
+  };
+  const Vector2D spot = winger + Vector2D(-ProximityAssignerOptions().channel_goal_side_dist,
+                                          -ProximityAssignerOptions().channel_inside_dist);
+  std::string on_intent, off_intent;
+  EXPECT_LT(run(14.0, &on_intent).Dist(spot), 1.0);
+  EXPECT_EQ(on_intent, "mark_channel");
+  EXPECT_GT(run(1000.0, &off_intent).Dist(spot), 3.0);
+  EXPECT_EQ(off_intent, "position");
+}
+
 TEST(ChainStrategyTest, SecondChaserOnlyWithinPressMaxAbsY) {
   // Their winger has the ball at our by-line corner and teammate 3 presses
   // him. Below press_x a second of ours goes too; with press_max_abs_y at

@@ -12,6 +12,7 @@
 #include "service/behavior/strategy_config.h"
 #include "service/behavior/strategy_factory.h"
 #include "service/behavior/team/chain_on_ball_planner.h"
+#include "service/behavior/team/channel_guard.h"
 #include "service/behavior/team/cutback_support.h"
 #include "service/behavior/team/defensive_assigner.h"
 #include "service/behavior/team/dynamic_formation.h"
@@ -1232,6 +1233,46 @@ TEST_F(PlannerTest, ChainLeavesTheBallBehindItsLineToTheRules) {
   strategy.chain = std::make_shared<chain::ChainConfig>(config);
   strategy.chain_min_x = 1.0;
   EXPECT_EQ(MakeChainOnBallPlanner(strategy)->Plan(ctx, {}).kind, rules.kind);
+}
+
+TEST(ChannelGuardTest, SideBackStandsGoalSideOfTheDeepestWingerInHisChannel) {
+  // They have the ball at (-18, 20); their wingers are in our left-hand
+  // (y > 0) channel at (-30, 26) and (-26, 23) and in the other one at
+  // (-31, -21); a forward at (-20, 25) is past the back line (-30) by more
+  // than channel_ahead_of_line. Side back 5 guards the deepest of his
+  // side, 4 the one on his; nobody else has a spot.
+  const ServerParam sp;
+  ProximityAssignerOptions o;
+  o.channel_min_abs_y = 14.0;
+  const ChannelGuard guard(o);
+  WorldState w = PlayOn(5, {-29.0, 20.0}, 180.0, {-18.0, 20.0});
+  w.opponents.push_back(Player(false, 7, {-18.5, 20.0}));  // on the ball
+  w.opponents.push_back(Player(false, 11, {-30.0, 26.0}));
+  w.opponents.push_back(Player(false, 8, {-26.0, 23.0}));
+  w.opponents.push_back(Player(false, 9, {-31.0, -21.0}));
+  w.opponents.push_back(Player(false, 10, {-20.0, 25.0}));
+  const double line = -30.0;
+  const std::optional<Vector2D> five = guard.Spot(w, 5, line, {-29.0, 20.0}, sp);
+  ASSERT_TRUE(five.has_value());
+  EXPECT_NEAR(five->x, -30.0 - o.channel_goal_side_dist, 1e-9);
+  EXPECT_NEAR(five->y, 26.0 - o.channel_inside_dist, 1e-9);
+  const std::optional<Vector2D> four = guard.Spot(w, 4, line, {-29.0, -10.0}, sp);
+  ASSERT_TRUE(four.has_value());
+  EXPECT_NEAR(four->x, -31.0 - o.channel_goal_side_dist, 1e-9);
+  EXPECT_NEAR(four->y, -21.0 + o.channel_inside_dist, 1e-9);
+  EXPECT_FALSE(guard.Spot(w, 2, line, {-30.0, 6.0}, sp).has_value());
+  EXPECT_FALSE(guard.Spot(w, 7, line, {-20.0, 10.0}, sp).has_value());
+  // Too far from the home, or the ball in their half: no spot.
+  EXPECT_FALSE(guard.Spot(w, 5, line, {-29.0, 5.0}, sp).has_value());
+  WorldState far_ball = w;
+  far_ball.ball.pos = {5.0, 20.0};
+  EXPECT_FALSE(guard.Spot(far_ball, 5, line, {-29.0, 20.0}, sp).has_value());
+  // Only the forward in the channel, ahead of the line: nobody guarded.
+  WorldState ahead = w;
+  ahead.opponents = {Player(false, 10, {-20.0, 25.0})};
+  EXPECT_FALSE(guard.Spot(ahead, 5, line, {-29.0, 20.0}, sp).has_value());
+  // Off by default.
+  EXPECT_FALSE(ChannelGuard().Spot(w, 5, line, {-29.0, 20.0}, sp).has_value());
 }
 
 }  // namespace

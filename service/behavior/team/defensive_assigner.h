@@ -80,6 +80,26 @@ struct ProximityAssignerOptions {
   double zone_taken_dist = 3.0;
   // A player is not sent farther than this to a zone (metres).
   double max_zone_dist = 25.0;
+  // Channel guard (ChannelGuard): while they have the ball in our half
+  // (ball x <= channel_max_ball_x), each side back (4 on the y < 0 side,
+  // 5 on y > 0) stands channel_goal_side_dist nearer our by-line and
+  // channel_inside_dist nearer the middle than the deepest opponent in his
+  // channel: |y| >= channel_min_abs_y on his side, within
+  // channel_ahead_of_line of our back line (x <= line + that), not on the
+  // ball (2 m), and no more than channel_max_dist from the side back's
+  // home. Session 21 (three controls of 10 matches, /tmp scripts over the
+  // .rcg): helios-base reached our by-line corner 9-10 times a match,
+  // 4-5 of them by a pass from x -17..-19 in the wide lane to a winger
+  // who was already at x -31, |y| 26 when the ball was kicked, 2-4 m
+  // nearer our goal than our nearest defender (mostly the side back 4 or
+  // 5, 6 m away); those possessions scored 9-13 of a run's 19-25 goals.
+  // Beyond the pitch = off.
+  double channel_min_abs_y = 1000.0;
+  double channel_ahead_of_line = 6.0;
+  double channel_max_ball_x = 0.0;
+  double channel_goal_side_dist = 2.0;
+  double channel_inside_dist = 1.0;
+  double channel_max_dist = 15.0;
 };
 
 class ProximityAssigner : public DefensiveAssigner {

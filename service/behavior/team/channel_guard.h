@@ -1,0 +1,43 @@
+// ChannelGuard: where a side back stands while a winger of theirs runs in
+// his channel (between our back line and the touch line), so that the
+// ball played down the line into our by-line corner is his first.
+//
+// Active in defence while the ball is at x <= channel_max_ball_x (our
+// frame). The side back of a side is unum 4 (y < 0) or 5 (y > 0); his
+// channel holds the opponents at |y| >= channel_min_abs_y on his side,
+// within channel_ahead_of_line of our back line (x <= line_x + that) and
+// not on the ball (within 2 m of it: the chaser's). Of those, the deepest
+// (smallest x) is guarded: the spot is channel_goal_side_dist nearer our
+// by-line and channel_inside_dist nearer the middle than he is, inside the
+// pitch, and only when it is within channel_max_dist of the side back's
+// home (ProximityAssignerOptions holds the parameters). Immutable;
+// thread-safe.
+#ifndef SS2D_SERVICE_BEHAVIOR_TEAM_CHANNEL_GUARD_H_
+#define SS2D_SERVICE_BEHAVIOR_TEAM_CHANNEL_GUARD_H_
+
+#include <optional>
+
+#include "service/behavior/team/defensive_assigner.h"
+#include "service/geom/vector2d.h"
+#include "service/params/server_param.h"
+#include "service/world/world_state.h"
+
+namespace ss2d {
+
+class ChannelGuard {
+ public:
+  explicit ChannelGuard(const ProximityAssignerOptions& options = {}) : options_(options) {}
+
+  // The spot of `unum` (only 4 and 5 have one) with our back line at
+  // `line_x` and `home` the side back's formation home; nullopt when his
+  // channel is empty or the guard is off.
+  std::optional<Vector2D> Spot(const WorldState& w, int unum, double line_x, const Vector2D& home,
+                               const ServerParam& sp) const;
+
+ private:
+  ProximityAssignerOptions options_;
+};
+
+}  // namespace ss2d
+
+#endif  // SS2D_SERVICE_BEHAVIOR_TEAM_CHANNEL_GUARD_H_
