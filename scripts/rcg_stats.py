@@ -28,7 +28,10 @@ One line per argument, summed over its finished matches (incomplete.rcg is skipp
   corner         per match and side, the possessions with a kick in the by-line
                  corner zone of the goal attacked (x > 30, |y| > 15), the share of
                  them with a later kick in the middle of the penalty area
-                 (x > 36, |y| < 15), with a shot, and the goals scored in them
+                 (x > 36, |y| < 15), with a shot, and the goals scored in them;
+                 then how the ball came into the corner: a pass (the kick
+                 before was a teammate's), a dribble (the kicker's own) or
+                 the possession's first kick
   kick duels     per match and third, the play_on steps in which players of
                  both sides kicked (the server adds the kicks up), and who
                  won each run of them: the side that touched the ball next
@@ -104,13 +107,16 @@ def load_intents(match_dir):
 def match_stats(rcg, intents, s):
     prev = {}
     mode = ''
-    cur = None  # [side, kicks, reached their third, corner, then box, then shot]
+    # [side, kicks, reached their third, corner, then box, then shot, how the
+    # ball came into the corner: 'pass', 'dribble' or 'start']
+    cur = None
 
     def end_possession():
         if cur and cur[3]:
             s['corner_' + cur[0]] += 1
             s['corner_box_' + cur[0]] += cur[4]
             s['corner_shot_' + cur[0]] += cur[5]
+            s['corner_%s_%s' % (cur[6], cur[0])] += 1
     in_shot = None
     last_ours = None
     prev_pos = {}
@@ -135,6 +141,7 @@ def match_stats(rcg, intents, s):
                     s['ga'] += 1
                 if mode in ('goal_l', 'goal_r') and cur and cur[0] == mode[-1] and cur[3]:
                     s['corner_goal_' + cur[0]] += 1
+                    s['corner_goal_%s_%s' % (cur[6], cur[0])] += 1
                 continue
             if not line.startswith('(show'):
                 continue
@@ -202,12 +209,15 @@ def match_stats(rcg, intents, s):
                         s['poss_kicks'] += cur[1]
                         s['poss_att'] += cur[2]
                     end_possession()
-                    cur = [key[0], 0, bx > THIRD, False, False, False]
+                    cur = [key[0], 0, bx > THIRD, False, False, False, None]
                 if kicked:
                     cur[1] += 1
                     kx, ky = pos[key]
                     ax = kx if key[0] == 'l' else -kx  # toward the kicker's attack
                     if ax > CORNER_X and abs(ky) > CORNER_ABS_Y:
+                        if not cur[3]:
+                            cur[6] = ('start' if cur[1] == 1 else 'dribble'
+                                      if last_kick and last_kick[:2] == key else 'pass')
                         cur[3] = True
                     elif cur[3] and ax > BOX_X and abs(ky) < CORNER_ABS_Y:
                         cur[4] = True
@@ -288,6 +298,11 @@ def run(arg):
                   100 * s['corner_box_' + side] / max(s['corner_' + side], 1),
                   100 * s['corner_shot_' + side] / max(s['corner_' + side], 1),
                   s['corner_goal_' + side])))
+    print('  ... the ball came into that corner by a pass / a dribble / in the kick that won it '
+          '(goals): us ' + ' / '.join('%.1f (%d)' % (s['corner_%s_l' % k] / n, s['corner_goal_%s_l' % k])
+                                      for k in ('pass', 'dribble', 'start')) +
+          ', them ' + ' / '.join('%.1f (%d)' % (s['corner_%s_r' % k] / n, s['corner_goal_%s_r' % k])
+                                 for k in ('pass', 'dribble', 'start')))
     if traced:
         losses = sorted(s['loss'].items(), key=lambda kv: -kv[1])
         print('  possessions lost per match: ' + ', '.join(
