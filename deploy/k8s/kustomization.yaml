@@ -69,6 +69,7 @@ configMapGenerator:
       - strategies/rules_box_front.textproto
       - strategies/rules_box_drive.textproto
       - strategies/rules_channel.textproto
+      - strategies/rules_channel_block.textproto
       - strategies/rules_front_support.textproto
       - strategies/rules_attack_dribble.textproto
       - strategies/rules_attack_dribble_shot.textproto

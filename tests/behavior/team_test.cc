@@ -554,6 +554,38 @@ TEST(PressPolicyTest, SecondFastestBlocksTheDribbleLaneFastestChases) {
   EXPECT_EQ(press.Role(ctx_far), PressRole::kNone);
 }
 
+TEST(PressPolicyTest, WideBlockStandsDownTheLine) {
+  // Their winger has the ball wide in our half at (-20, 26); #7 chases,
+  // self (#5) blocks. By default the block spot is toward our goal centre;
+  // with block_wide_min_abs_y it is toward (-52.5, 26 * block_wide_y_share):
+  // nearer the touch line, between the ball and our by-line corner.
+  const MatchParams mp = DefaultParams();
+  SkillModels models(mp);
+  const Vector2D ball(-20.0, 26.0);
+  WorldState w = PlayOn(5, {-27.0, 22.0}, 0.0, ball);
+  w.opponents.push_back(Player(false, 11, ball + Vector2D(0.4, 0.0)));
+  w.teammates.push_back(Player(true, 7, {-19.0, 24.5}));
+  DecisionContext ctx(w, models);
+  PressOptions wide;
+  wide.block_wide_min_abs_y = 15.0;
+  const PressPolicy central_press;
+  const PressPolicy wide_press(wide);
+  ASSERT_EQ(wide_press.Role(ctx), PressRole::kBlock);
+  const Vector2D central = central_press.BlockSpot(ctx);
+  const Vector2D down_line = wide_press.BlockSpot(ctx);
+  const Vector2D aim(-52.5, 26.0 * wide.block_wide_y_share);
+  EXPECT_NEAR((down_line - ball).Cross(aim - ball) / (aim - ball).Length(), 0.0, 1e-6);
+  EXPECT_NEAR(down_line.Dist(ball), wide.block_dist, 1e-6);
+  EXPECT_GT(down_line.y, central.y + 0.5);
+  EXPECT_LT(down_line.x, ball.x);
+  // A central ball: the same spot either way.
+  WorldState mid = w;
+  mid.ball.pos = Vector2D(-20.0, 5.0);
+  mid.opponents[0].pos = mid.ball.pos + Vector2D(0.4, 0.0);
+  DecisionContext ctx_mid(mid, models);
+  EXPECT_LT(wide_press.BlockSpot(ctx_mid).Dist(central_press.BlockSpot(ctx_mid)), 1e-9);
+}
+
 // In the central shooting zone near our box the second fastest blocks the
 // shot lane when shot_zone_abs_y is set; wide of it, or with it off, it
 // does not.

@@ -33,7 +33,8 @@ PressRole PressPolicy::Role(const DecisionContext& ctx) const {
 
 Vector2D PressPolicy::BlockSpot(const DecisionContext& ctx) const {
   const Vector2D p = ctx.TheirBallPoint();
-  const Vector2D goal(-ctx.sp().pitch_length * 0.5, 0.0);
+  Vector2D goal(-ctx.sp().pitch_length * 0.5, 0.0);
+  if (std::fabs(p.y) >= options_.block_wide_min_abs_y) goal.y = p.y * options_.block_wide_y_share;
   const Vector2D to_goal = goal - p;
   if (to_goal.Length() <= options_.block_dist) return goal + Vector2D(1.0, 0.0);
   return p + to_goal.WithLength(options_.block_dist);

@@ -5,7 +5,8 @@
 // intercept cycles. The fastest chases (the strategy's interceptor). With
 // their ball point x in [min_block_x, block_x] the second fastest blocks:
 // it stands on the dribble lane between that point and the centre of our
-// goal, block_dist from the ball, so the holder runs into it (and into a
+// goal (wide, optionally down the line: block_wide_min_abs_y), block_dist
+// from the ball, so the holder runs into it (and into a
 // tackle). Nearer our goal the defenders mark instead (the strategy's
 // press_x rule may send a second chaser there), except in the central
 // shooting zone (shot_zone_abs_y), where the second fastest blocks the
@@ -43,6 +44,16 @@ struct PressOptions {
   // shooter.) 0 = off.
   double shot_zone_abs_y = 0.0;
   double shot_zone_min_x = -47.0;
+  // With their ball point wide (|y| >= block_wide_min_abs_y) the block
+  // spot is block_dist toward (our goal line, ball y * block_wide_y_share)
+  // instead of our goal centre: down the line, where their winger
+  // dribbles. Session 21 (ctl7, /tmp scripts over the .rcg and the world
+  // traces): 2-3 of helios-base's 9-10 entries into our by-line corner a
+  // match were dribbles from x -24 with our nearest player 2.4-3.3 m away,
+  // chasing (intercept) 14 player-cycles in the 10 cycles before each,
+  // blocking 1. Beyond the pitch = off.
+  double block_wide_min_abs_y = 1000.0;
+  double block_wide_y_share = 0.6;
 };
 
 enum class PressRole {
