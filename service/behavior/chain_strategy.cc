@@ -222,8 +222,8 @@ BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
         target = *spot;
         thr = 0.5;
         last_mark_spot_ = spot;
-      } else if (const std::optional<Vector2D> guard =
-                     channel_.Spot(w, unum, formation_.BackLineX(w, phase), home, sp)) {
+      } else if (const std::optional<Vector2D> guard = channel_.Spot(
+                     w, unum, formation_.BackLineX(w, phase), home, sp, ChaserUnum(ctx))) {
         search_stats_.intent = "mark_channel";
         target = *guard;
         thr = 0.5;

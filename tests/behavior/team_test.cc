@@ -1305,6 +1305,18 @@ TEST(ChannelGuardTest, SideBackStandsGoalSideOfTheDeepestWingerInHisChannel) {
   EXPECT_FALSE(guard.Spot(ahead, 5, line, {-29.0, 20.0}, sp).has_value());
   // Off by default.
   EXPECT_FALSE(ChannelGuard().Spot(w, 5, line, {-29.0, 20.0}, sp).has_value());
+  // Side back 5 chasing: he has no spot; centre back 3 takes his channel
+  // only with channel_centre_back_covers (2 never: the other side).
+  EXPECT_FALSE(guard.Spot(w, 5, line, {-29.0, 20.0}, sp, /*chaser_unum=*/5).has_value());
+  EXPECT_FALSE(guard.Spot(w, 3, line, {-30.0, 15.0}, sp, /*chaser_unum=*/5).has_value());
+  ProximityAssignerOptions cover = o;
+  cover.channel_centre_back_covers = true;
+  const ChannelGuard covered(cover);
+  const std::optional<Vector2D> three = covered.Spot(w, 3, line, {-30.0, 15.0}, sp, 5);
+  ASSERT_TRUE(three.has_value());
+  EXPECT_LT(three->Dist(*five), 1e-9);
+  EXPECT_FALSE(covered.Spot(w, 3, line, {-30.0, 15.0}, sp, 8).has_value());
+  EXPECT_FALSE(covered.Spot(w, 2, line, {-30.0, -5.0}, sp, 5).has_value());
 }
 
 }  // namespace

@@ -14,11 +14,19 @@ constexpr double kPitchInset = 1.0;
 }  // namespace
 
 std::optional<Vector2D> ChannelGuard::Spot(const WorldState& w, int unum, double line_x,
-                                           const Vector2D& home, const ServerParam& sp) const {
+                                           const Vector2D& home, const ServerParam& sp,
+                                           int chaser_unum) const {
   const ProximityAssignerOptions& o = options_;
-  if (unum != 4 && unum != 5) return std::nullopt;
+  double side = 0.0;
+  if (unum == 4 || unum == 5) {
+    if (chaser_unum == unum) return std::nullopt;
+    side = unum == 4 ? -1.0 : 1.0;
+  } else if ((unum == 2 || unum == 3) && o.channel_centre_back_covers && chaser_unum == unum + 2) {
+    side = unum == 2 ? -1.0 : 1.0;
+  } else {
+    return std::nullopt;
+  }
   if (w.ball.pos.x > o.channel_max_ball_x) return std::nullopt;
-  const double side = unum == 4 ? -1.0 : 1.0;
   const PlayerState* guarded = nullptr;
   for (const PlayerState& opp : w.opponents) {
     if (opp.goalie) continue;

@@ -10,8 +10,10 @@
 // (smallest x) is guarded: the spot is channel_goal_side_dist nearer our
 // by-line and channel_inside_dist nearer the middle than he is, inside the
 // pitch, and only when it is within channel_max_dist of the side back's
-// home (ProximityAssignerOptions holds the parameters). Immutable;
-// thread-safe.
+// home (ProximityAssignerOptions holds the parameters). While the side
+// back is our ball chaser, nobody guards his channel, or with
+// channel_centre_back_covers the centre back of that side (2 for y < 0,
+// 3 for y > 0) does. Immutable; thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_TEAM_CHANNEL_GUARD_H_
 #define SS2D_SERVICE_BEHAVIOR_TEAM_CHANNEL_GUARD_H_
 
@@ -28,11 +30,12 @@ class ChannelGuard {
  public:
   explicit ChannelGuard(const ProximityAssignerOptions& options = {}) : options_(options) {}
 
-  // The spot of `unum` (only 4 and 5 have one) with our back line at
-  // `line_x` and `home` the side back's formation home; nullopt when his
-  // channel is empty or the guard is off.
+  // The spot of `unum` (4 and 5, or with channel_centre_back_covers 2 and
+  // 3 while `chaser_unum` is their side's side back) with our back line at
+  // `line_x` and `home` self's formation home; nullopt when the channel is
+  // empty, self does not guard it, or the guard is off.
   std::optional<Vector2D> Spot(const WorldState& w, int unum, double line_x, const Vector2D& home,
-                               const ServerParam& sp) const;
+                               const ServerParam& sp, int chaser_unum = 0) const;
 
  private:
   ProximityAssignerOptions options_;

@@ -100,6 +100,11 @@ struct ProximityAssignerOptions {
   double channel_goal_side_dist = 2.0;
   double channel_inside_dist = 1.0;
   double channel_max_dist = 15.0;
+  // While the side back of a side is our ball chaser, the centre back of
+  // that side (2 for y < 0, 3 for y > 0) guards the channel in his place.
+  // Session 21 (rules_channel, 10 matches): at 23 of helios-base's 51
+  // passes into our corner the side back was chasing the passer.
+  bool channel_centre_back_covers = false;
 };
 
 class ProximityAssigner : public DefensiveAssigner {
