@@ -231,6 +231,16 @@ BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
       }
       if (w.ball.pos.x < 0.0) urgency = RunUrgency::kCritical;
     }
+  } else if (config_.marking.channel_at_kick_ins && w.play_mode.mode == GameMode::kKickIn &&
+             w.play_mode.side == ModeSide::kTheirs) {
+    if (const std::optional<Vector2D> guard =
+            channel_.Spot(w, unum, formation_.BackLineX(w, phase), home, sp)) {
+      search_stats_.intent = "mark_channel";
+      target = DynamicFormation::OutsideCircle(*guard, w.ball.pos,
+                                               formation_.options().set_play_clear_dist);
+      thr = 0.5;
+      urgency = RunUrgency::kCritical;
+    }
   }
   if (w.self.pos.Dist(w.ball.pos) > config_.far_from_play_dist &&
       urgency != RunUrgency::kCritical) {

@@ -160,6 +160,7 @@ SS2D_STRATEGY_FIELD(marking, channel_goal_side_dist, marking.channel_goal_side_d
 SS2D_STRATEGY_FIELD(marking, channel_inside_dist, marking.channel_inside_dist)
 SS2D_STRATEGY_FIELD(marking, channel_max_dist, marking.channel_max_dist)
 SS2D_STRATEGY_FIELD(marking, channel_centre_back_covers, marking.channel_centre_back_covers)
+SS2D_STRATEGY_FIELD(marking, channel_at_kick_ins, marking.channel_at_kick_ins)
 SS2D_STRATEGY_FIELD(press, block_x, press.block_x)
 SS2D_STRATEGY_FIELD(press, min_block_x, press.min_block_x)
 SS2D_STRATEGY_FIELD(press, block_dist, press.block_dist)

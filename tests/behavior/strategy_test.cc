@@ -339,6 +339,38 @@ TEST(ChainStrategyTest, SideBackGuardsTheWingerInHisChannel) {
   EXPECT_EQ(off_intent, "position");
 }
 
+TEST(ChainStrategyTest, SideBackGuardsTheChannelAtTheirKickIn) {
+  // Their kick-in at (-15, 34); their winger waits in side back 5's channel
+  // at (-29, 27). With marking.channel_at_kick_ins the side back stands
+  // goal-side of him (intent mark_channel); without it he keeps his home.
+  const MatchParams mp = DefaultParams();
+  const Vector2D ball(-15.0, 34.0);
+  const Vector2D winger(-29.0, 27.0);
+  auto decide = [&](bool at_kick_ins, std::string* intent) {
+    StrategyConfig config;
+    config.marking.channel_min_abs_y = 14.0;
+    config.marking.channel_at_kick_ins = at_kick_ins;
+    auto strategy = MakeStrategy("rules", config);
+    WorldState w = PlayOn(5, {-31.0, 26.0}, 180.0, ball);
+    w.play_mode = PlayMode{GameMode::kKickIn, ModeSide::kTheirs};
+    w.opponents.push_back(Player(false, 8, ball + Vector2D(0.0, 0.6), -90.0));
+    w.opponents.push_back(Player(false, 11, winger, 180.0));
+    DecisionStats stats;
+    const PlayerCommands c = strategy->Decide(w, mp, {}, &stats);
+    *intent = stats.intent;
+    return c;
+  };
+  std::string on_intent, off_intent;
+  const PlayerCommands on = decide(true, &on_intent);
+  EXPECT_EQ(on_intent, "mark_channel");
+  // Already at the spot (-31, 26): no dash away from it.
+  EXPECT_FALSE(std::holds_alternative<DashCmd>(on.body));
+  const PlayerCommands off = decide(false, &off_intent);
+  EXPECT_EQ(off_intent, "position");
+  EXPECT_TRUE(std::holds_alternative<DashCmd>(off.body) ||
+              std::holds_alternative<TurnCmd>(off.body));
+}
+
 TEST(ChainStrategyTest, SecondChaserOnlyWithinPressMaxAbsY) {
   // Their winger has the ball at our by-line corner and teammate 3 presses
   // him. Below press_x a second of ours goes too; with press_max_abs_y at

@@ -13,7 +13,9 @@
 // home (ProximityAssignerOptions holds the parameters). While the side
 // back is our ball chaser, nobody guards his channel, or with
 // channel_centre_back_covers the centre back of that side (2 for y < 0,
-// 3 for y > 0) does. Immutable; thread-safe.
+// 3 for y > 0) does. The caller decides when it applies (ChainStrategy:
+// in defence in play on, and with channel_at_kick_ins at their kick-ins).
+// Immutable; thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_TEAM_CHANNEL_GUARD_H_
 #define SS2D_SERVICE_BEHAVIOR_TEAM_CHANNEL_GUARD_H_
 

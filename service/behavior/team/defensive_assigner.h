@@ -105,6 +105,10 @@ struct ProximityAssignerOptions {
   // Session 21 (rules_channel, 10 matches): at 23 of helios-base's 51
   // passes into our corner the side back was chasing the passer.
   bool channel_centre_back_covers = false;
+  // The channels are guarded at their kick-ins too (spots kept 9.15 m
+  // from the ball): in session 21's first runs 15-30 of 48-77 passes into
+  // our corner (10 matches each) were kick-ins.
+  bool channel_at_kick_ins = false;
 };
 
 class ProximityAssigner : public DefensiveAssigner {
