@@ -290,9 +290,13 @@ TEST(DynamicFormationTest, AttackSupportBringsTheFrontIntoTheBox) {
   const ServerParam& sp = mp.server;
   WorldState w = PlayOn(11, {50.0, 22.0}, 0.0, {50.0, 22.0});
   w.offside_line_x = 50.0;
-  const DynamicFormation plain;
+  DynamicFormationOptions off;
+  off.attack_support_min_ball_x = 60.0;  // beyond the pitch
+  const DynamicFormation plain(off);
   DynamicFormationOptions o;
   o.attack_support_min_ball_x = 0.0;
+  o.attack_mid_ahead = -8.0;  // the midfield too (the default keeps it)
+  o.attack_dm_ahead = -18.0;
   const DynamicFormation support(o);
   for (int u : {9, 10}) {
     EXPECT_LT(plain.Home(u, w, TeamPhase::kAttack, sp).x, 36.0) << u;  // the old shape
@@ -1051,6 +1055,9 @@ TEST_F(PlannerTest, AttackPassMarginOnlyBeyondItsLine) {
   // The same lane slid along, at their by-line and at midfield: with
   // attack_pass_min_x 36 and margin 0 every pass found before is still
   // found, some more are at the by-line, and none more at midfield.
+  RuleBasedPlannerOptions off;
+  off.attack_pass_min_x = 60.0;  // beyond the pitch
+  const RuleBasedOnBallPlanner plain(off);
   RuleBasedPlannerOptions attack;
   attack.attack_pass_min_x = 36.0;
   attack.attack_pass_margin = 0;
@@ -1063,7 +1070,7 @@ TEST_F(PlannerTest, AttackPassMarginOnlyBeyondItsLine) {
       w.teammates.push_back(Player(true, 10, {x0 + 2.0, -8.0}));
       w.opponents.push_back(Player(false, 3, {x0 + 3.5, -20.0 + ox}));
       DecisionContext ctx(w, models_);
-      bold_only.Add(planner_.BestPass(ctx, 3).has_value(), bold.BestPass(ctx, 3).has_value(),
+      bold_only.Add(plain.BestPass(ctx, 3).has_value(), bold.BestPass(ctx, 3).has_value(),
                     "x " + std::to_string(x0) + " opponent " + std::to_string(ox));
     }
     bold_only.ExpectOnlyOnItsSide(x0 >= 36.0);

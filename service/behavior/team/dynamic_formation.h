@@ -88,13 +88,18 @@ struct DynamicFormationOptions {
   // our winger at the by-line had nobody within 20 m (session 11: 351
   // holds there in 10 matches). Beyond the pitch = off: at 0, 10 matches
   // conceded 4.80 beside main's 3.50 and shot 1.0 times a match (1.5);
-  // with the forwards only (and crosses), 3.90 and 1.1.
-  double attack_support_min_ball_x = 60.0;
+  // with the forwards only (and crosses), 3.90 and 1.1. The default since
+  // session 21 is session 17's rules_box_front: from x 36, the forwards
+  // only (the midfield lines, at -100, stay where they are), with
+  // RuleBasedPlannerOptions::attack_pass_min_x 36: over 50 matches it
+  // scored 8 goals and conceded 2.32 a match, the default before it 2 in
+  // 90 and 2.3-2.5 (strategies/rules_s20.textproto keeps that one).
+  double attack_support_min_ball_x = 36.0;
   double attack_front_ahead = 0.0;
   double attack_front_max_x = 47.0;
-  double attack_mid_ahead = -8.0;
+  double attack_mid_ahead = -100.0;
   double attack_mid_max_x = 40.0;
-  double attack_dm_ahead = -18.0;
+  double attack_dm_ahead = -100.0;
   double attack_dm_max_x = 27.0;
   // Narrowing: the base y of the back four (and of the midfielders 6-8) is
   // scaled by a factor that is 1 with the ball at x >= narrow_start_x and

@@ -115,8 +115,10 @@ struct RuleBasedPlannerOptions {
   // 3 matches at x >= 45, a teammate within 20 m in each, every pass
   // through the packed box short of the margin). Beyond the pitch = off:
   // at 36 and 0, 10 matches conceded 4.00 and shot 0.9 times a match
-  // (main: 3.50 and 1.5); the passes stayed short of margin 0 too.
-  double attack_pass_min_x = 60.0;
+  // (main: 3.50 and 1.5); the passes stayed short of margin 0 too. 36,
+  // with the forwards in their box (DynamicFormationOptions::
+  // attack_support_min_ball_x), is the default since session 21.
+  double attack_pass_min_x = 36.0;
   int attack_pass_margin = 0;
   // Field value: this much per degree of the angle their goal mouth spans
   // from the ball (about 65 at the penalty spot, 30 at 25 m out in the
