@@ -91,8 +91,8 @@ struct DynamicFormationOptions {
   // with the forwards only (and crosses), 3.90 and 1.1. The default since
   // session 21 is session 17's rules_box_front: from x 36, the forwards
   // only (the midfield lines, at -100, stay where they are), with
-  // RuleBasedPlannerOptions::attack_pass_min_x 36: over 70 matches
-  // (sessions 17-21) it scored 10 goals and conceded 2.40 a match, the
+  // RuleBasedPlannerOptions::attack_pass_min_x 36: over 80 matches
+  // (sessions 17-21) it scored 12 goals and conceded 2.35 a match, the
   // default before it 2 goals and 2.35 over 80 (sessions 19-21;
   // strategies/rules_s20.textproto keeps that one).
   double attack_support_min_ball_x = 36.0;
