@@ -34,6 +34,22 @@ WorldState Crowded(int unum, Vector2D self_pos, Vector2D ball, PlayMode mode) {
   return w;
 }
 
+// Lets `strategy` decide for self in `w` for `cycles` cycles, the body
+// command stepped by the physics and the ball held at `ball`; returns
+// self's last position and the first decision's intent in *first_intent.
+Vector2D RunWithTheBallHeld(Strategy* strategy, const MatchParams& mp, WorldState w,
+                            const Vector2D& ball, int cycles, std::string* first_intent) {
+  for (int t = 0; t < cycles; ++t) {
+    DecisionStats stats;
+    const PlayerCommands c = strategy->Decide(w, mp, {}, &stats);
+    if (t == 0) *first_intent = stats.intent;
+    testing_util::Step(mp, c.body, &w);
+    w.ball.pos = ball;
+    w.ball.vel = Vector2D();
+  }
+  return w.self.pos;
+}
+
 TEST(StrategyFactoryTest, Names) {
   for (const std::string& n : StrategyNames()) {
     auto s = MakeStrategy(n);
@@ -253,14 +269,8 @@ TEST(ChainStrategyTest, MarksOnlyWithTheBallAtOurByLine) {
     config.mark_at_by_line = option;
     config.press_x = -60.0;  // one chaser (teammate 3), not a second one
     auto strategy = MakeStrategy("rules", config);
-    WorldState w = world_for(ball, marker, home);
-    for (int t = 0; t < 20; ++t) {
-      const PlayerCommands c = strategy->Decide(w, mp, {}, nullptr);
-      testing_util::Step(mp, c.body, &w);
-      w.ball.pos = ball;
-      w.ball.vel = Vector2D();
-    }
-    return w.self.pos;
+    std::string intent;
+    return RunWithTheBallHeld(strategy.get(), mp, world_for(ball, marker, home), ball, 20, &intent);
   };
   EXPECT_LT(run(true, corner_ball).Dist(spot), 1.0);
   EXPECT_GT(run(false, corner_ball).Dist(spot), 2.0);
@@ -283,15 +293,7 @@ TEST(ChainStrategyTest, RunsToTheCutbackSpotWhileOurBallIsWideAtTheirByLine) {
     w.offside_line_x = 48.0;
     w.teammates.push_back(Player(true, 9, ball + Vector2D(-0.5, 0.0), 0.0));
     w.opponents.push_back(Player(false, 1, {51.0, 0.0}, 180.0));
-    for (int t = 0; t < 15; ++t) {
-      DecisionStats stats;
-      const PlayerCommands c = strategy->Decide(w, mp, {}, &stats);
-      if (t == 0) *intent = stats.intent;
-      testing_util::Step(mp, c.body, &w);
-      w.ball.pos = ball;
-      w.ball.vel = Vector2D();
-    }
-    return w.self.pos;
+    return RunWithTheBallHeld(strategy.get(), mp, w, ball, 15, intent);
   };
   const Vector2D spot(35.0, 24.0 * SupportOptions().cutback_y_share);
   std::string on_intent, off_intent;
@@ -320,15 +322,7 @@ TEST(ChainStrategyTest, SideBackGuardsTheWingerInHisChannel) {
     // 8 presses, 7 blocks the dribble lane.
     w.teammates.push_back(Player(true, 8, ball + Vector2D(-1.5, -1.5), 0.0));
     w.teammates.push_back(Player(true, 7, ball + Vector2D(-3.0, 1.0), 0.0));
-    for (int t = 0; t < 20; ++t) {
-      DecisionStats stats;
-      const PlayerCommands c = strategy->Decide(w, mp, {}, &stats);
-      if (t == 0) *intent = stats.intent;
-      testing_util::Step(mp, c.body, &w);
-      w.ball.pos = ball;
-      w.ball.vel = Vector2D();
-    }
-    return w.self.pos;
+    return RunWithTheBallHeld(strategy.get(), mp, w, ball, 20, intent);
   };
   const Vector2D spot = winger + Vector2D(-ProximityAssignerOptions().channel_goal_side_dist,
                                           -ProximityAssignerOptions().channel_inside_dist);
