@@ -21,6 +21,8 @@
 #   RECORD=1                                the brain records every session to OUT/rec
 #                                           (--record_dir; ss2d-replay re-runs them)
 #   KILL_BRAIN_AT=1000 RESTART_AFTER=5      kill the brain at that cycle, restart it after N s
+#   BRAIN_ADDRESS=unix:/tmp/brain.sock      where the brain listens and the proxies connect
+#                                           (default 127.0.0.1:BRAIN_PORT, BRAIN_PORT=PORT+4000)
 #   SERVER_ARGS="..."                       extra server::... settings
 #   OURS="/path/to/other/start.sh"          play our side with that start script instead
 #                                           (run like OPPONENT; no brain is started) --
@@ -69,6 +71,7 @@ GROUPS_STARTED+=("$server")
 sleep 1
 
 BRAIN_PORT=${BRAIN_PORT:-$((PORT + 4000))}
+BRAIN_ADDRESS=${BRAIN_ADDRESS:-127.0.0.1:$BRAIN_PORT}
 if [[ -n "${WORLD_TRACE:-}" ]]; then
   mkdir -p "$OUT/trace"
   BRAIN_ARGS="${BRAIN_ARGS:-} --world_trace $OUT/trace"
@@ -79,14 +82,14 @@ if [[ -n "${RECORD:-}" ]]; then
 fi
 start_brain() {
   # shellcheck disable=SC2086
-  (exec setsid "$BIN/ss2d-brain" --listen "127.0.0.1:$BRAIN_PORT" ${BRAIN_ARGS:-} \
+  (exec setsid "$BIN/ss2d-brain" --listen "$BRAIN_ADDRESS" ${BRAIN_ARGS:-} \
     >>"$OUT/brain.out" 2>>"$OUT/brain.err") &
   brain=$!
   GROUPS_STARTED+=("$brain")
 }
 if [[ -z "${OURS:-}" ]]; then start_brain; sleep 0.5; fi
 
-our_flags=(-h 127.0.0.1 -p "$PORT" -t "$OUR_NAME" --brain "127.0.0.1:$BRAIN_PORT"
+our_flags=(-h 127.0.0.1 -p "$PORT" -t "$OUR_NAME" --brain "$BRAIN_ADDRESS"
            --match-id "m$PORT" --stats-dir "$OUT/agent-stats")
 [[ "${FULLSTATE:-0}" == 1 ]] && our_flags+=(--fullstate)
 [[ "${COACH:-1}" == 0 ]] && our_flags+=(--no-coach)
@@ -121,7 +124,7 @@ if [[ -n "$KILL_BRAIN_AT" ]]; then
     kill -KILL -- "-$brain" 2>/dev/null
     sleep "$RESTART_AFTER"
     # shellcheck disable=SC2086
-    setsid "$BIN/ss2d-brain" --listen "127.0.0.1:$BRAIN_PORT" ${BRAIN_ARGS:-} \
+    setsid "$BIN/ss2d-brain" --listen "$BRAIN_ADDRESS" ${BRAIN_ARGS:-} \
       >>"$OUT/brain.out" 2>>"$OUT/brain.err" &
     echo "restarted brain pid $! ($(date +%T.%N))" >>"$OUT/brain-restart.log"
     echo $! >"$OUT/brain2.pid"

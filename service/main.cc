@@ -17,6 +17,7 @@
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
+#include "absl/synchronization/mutex.h"
 #include "absl/time/time.h"
 #include "service/serving/model_factory.h"
 #include "service/serving/server.h"
@@ -73,6 +74,11 @@ ABSL_FLAG(absl::Duration, shutdown_grace, absl::Seconds(2),
 int main(int argc, char** argv) {
   absl::SetProgramUsageMessage("ss2d-brain: the RoboCup 2D decision service (gRPC)");
   absl::ParseCommandLine(argc, argv);
+  // absl::Mutex (gRPC's locks, ours) checks every lock for deadlock cycles
+  // when the library was built without NDEBUG, as Debian's is: a global
+  // graph update per lock (GraphCycles::GetId in the gRPC threads' profile
+  // of a match). Off, as in ss2d-agent.
+  absl::SetMutexDeadlockDetectionMode(absl::OnDeadlockCycle::kIgnore);
 
   // Every thread started from here on inherits the blocked signals; one
   // thread takes them with sigwait.

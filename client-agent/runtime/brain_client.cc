@@ -252,6 +252,9 @@ void BrainClient::Run() {
   args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS, options_.min_backoff_ms);
   args.SetInt(GRPC_ARG_MIN_RECONNECT_BACKOFF_MS, options_.min_backoff_ms);
   args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, options_.max_backoff_ms);
+  // No bandwidth-delay probing: on a stream of small messages every cycle
+  // its pings are extra writes and wake-ups on both ends.
+  args.SetInt(GRPC_ARG_HTTP2_BDP_PROBE, 0);
   std::shared_ptr<grpc::Channel> channel;
   bool first_failure_logged = false;
   while (true) {
