@@ -72,6 +72,7 @@ configMapGenerator:
       - strategies/rules_channel_block.textproto
       - strategies/rules_s20.textproto
       - strategies/rules_mark.textproto
+      - strategies/rules_pass_margin1.textproto
       - strategies/rules_front_support.textproto
       - strategies/rules_attack_dribble.textproto
       - strategies/rules_attack_dribble_shot.textproto
