@@ -75,6 +75,7 @@ configMapGenerator:
       - strategies/rules_pass_margin1.textproto
       - strategies/rules_pressed_shot.textproto
       - strategies/rules_shot0.textproto
+      - strategies/rules_attack_fresh.textproto
       - strategies/rules_front_support.textproto
       - strategies/rules_attack_dribble.textproto
       - strategies/rules_attack_dribble_shot.textproto

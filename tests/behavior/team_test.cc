@@ -1077,6 +1077,34 @@ TEST_F(PlannerTest, AttackPassMarginOnlyBeyondItsLine) {
   }
 }
 
+TEST_F(PlannerTest, AttackStalenessOnlyBeyondItsLine) {
+  // The lane of AttackPassMarginOnlyBeyondItsLine with the opponent seen
+  // 4 cycles ago: with attack_staleness_min_x 25 and factor 0 every pass
+  // found before is still found, some more near their goal (where the
+  // default's 0.5 a cycle brings him 2 cycles nearer), and none more at
+  // midfield.
+  RuleBasedPlannerOptions fresh;
+  fresh.attack_staleness_min_x = 25.0;
+  fresh.attack_staleness_factor = 0.0;
+  const RuleBasedOnBallPlanner trusting(fresh);
+  for (const double x0 : {40.0, 0.0}) {
+    WiderOnlyCount trusting_only;
+    for (double ox = 2.0; ox <= 12.0; ox += 0.5) {
+      WorldState w = PlayOn(9, {x0, -20.0}, 90.0, {x0, -19.4});
+      w.offside_line_x = 52.5;
+      w.teammates.push_back(Player(true, 10, {x0 + 2.0, -8.0}));
+      PlayerState o = Player(false, 3, {x0 + 3.5, -20.0 + ox});
+      o.pos_count = 4;
+      w.opponents.push_back(o);
+      DecisionContext ctx(w, models_);
+      trusting_only.Add(planner_.BestPass(ctx, 3).has_value(),
+                        trusting.BestPass(ctx, 3).has_value(),
+                        "x " + std::to_string(x0) + " opponent " + std::to_string(ox));
+    }
+    trusting_only.ExpectOnlyOnItsSide(x0 >= 25.0);
+  }
+}
+
 TEST_F(PlannerTest, AttackDribbleMarginOnlyBeyondItsLine) {
   // A winger boxed in by a ring of opponents in front of him, the ring
   // widened step by step, at their by-line and at midfield: with

@@ -76,13 +76,15 @@ double RuleBasedOnBallPlanner::MaxSpeed(const DecisionContext& ctx, double dir,
 int RuleBasedOnBallPlanner::OpponentReach(const DecisionContext& ctx, const Vector2D& vel) const {
   const WorldState& w = ctx.world();
   const BallKinematics ball{w.ball.pos, vel};
+  const double factor = w.ball.pos.x >= options_.attack_staleness_min_x
+                            ? options_.attack_staleness_factor
+                            : options_.opponent_staleness_factor;
   int best = kNever;
   for (const PlayerState& o : w.opponents) {
     InterceptPlayer ip = ctx.AsInterceptPlayer(o);
     const InterceptResult r = ctx.models().intercept().Estimate(ip, ball);
     if (!r.reachable()) continue;
-    const int stale =
-        static_cast<int>(options_.opponent_staleness_factor * std::min(o.pos_count, 10));
+    const int stale = static_cast<int>(factor * std::min(o.pos_count, 10));
     best = std::min(best, std::max(0, r.cycles - stale));
   }
   return best;

@@ -176,6 +176,16 @@ struct RuleBasedPlannerOptions {
   // x 36 (rules_attack_dribble): 44 clears from within 16 m of their goal
   // in 10 matches and one shot. 0 = off.
   double pressed_shot_dist = 0.0;
+  // With the ball at x >= attack_staleness_min_x, opponents' reach is
+  // shortened by attack_staleness_factor (instead of
+  // opponent_staleness_factor) times their pos_count: near their goal
+  // the holder looks at the ball and the goal, the opponents behind him
+  // are 3-10 cycles old, and at 0.5 a cycle they reach every pass into
+  // their box (session 22, ctl1: the ball in their box after our kick 30
+  // cycles a match, theirs in ours 85, with as much of the ball within 30
+  // m of the goal each). Beyond the pitch = off.
+  double attack_staleness_min_x = 60.0;
+  double attack_staleness_factor = 0.0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
