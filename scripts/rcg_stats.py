@@ -32,6 +32,10 @@ One line per argument, summed over its finished matches (incomplete.rcg is skipp
                  then how the ball came into the corner: a pass (the kick
                  before was a teammate's), a dribble (the kicker's own) or
                  the possession's first kick
+  final 30 m     play_on cycles a match with the ball within 30 m of the goal
+                 attacked by the side that kicked it last, 15-30 m / within 15 m
+                 of the goal line, wide / in front (|y| < 20.16, the penalty
+                 area's width)
   kick duels     per match and third, the play_on steps in which players of
                  both sides kicked (the server adds the kicks up), and who
                  won each run of them: the side that touched the ball next
@@ -69,6 +73,11 @@ CORNER_X = 30.0
 CORNER_ABS_Y = 15.0
 BOX_X = 36.0
 GOAL_HALF = 7.01
+# The last 30 m before the goal attacked, split at 15 m from its line and at
+# the penalty area's width.
+FINAL_X = 30.0
+NEAR_X = 15.0
+BOX_HALF_WIDTH = 20.16
 DECAY = 0.94
 
 
@@ -244,6 +253,13 @@ def match_stats(rcg, intents, s):
                             break
                     s['loss'][(how, intent)] += 1
                     last_ours = None
+            if play_on and cur:
+                # The ball within FINAL_X of the goal the last kicker attacks.
+                ax = bx if cur[0] == 'l' else -bx
+                if ax >= GOAL_X - FINAL_X:
+                    s['final_%s_%s_%s' % ('near' if ax >= GOAL_X - NEAR_X else 'far',
+                                          'front' if abs(by) < BOX_HALF_WIDTH else 'wide',
+                                          cur[0])] += 1
             if play_on and not duel_now and kick_sides:
                 duel = None
             if tackle and touch_sides:
@@ -303,6 +319,11 @@ def run(arg):
                                       for k in ('pass', 'dribble', 'start')) +
           ', them ' + ' / '.join('%.1f (%d)' % (s['corner_%s_r' % k] / n, s['corner_goal_%s_r' % k])
                                  for k in ('pass', 'dribble', 'start')))
+    print('  the ball after our / their kick within 30 m of the goal attacked, cycles/match: '
+          '15-30 m wide %.0f / %.0f, in front %.0f / %.0f; within 15 m wide %.0f / %.0f, '
+          'in front %.0f / %.0f' % tuple(
+              s['final_%s_%s_%s' % (band, zone, side)] / n
+              for band in ('far', 'near') for zone in ('wide', 'front') for side in 'lr'))
     if traced:
         losses = sorted(s['loss'].items(), key=lambda kv: -kv[1])
         print('  possessions lost per match: ' + ', '.join(
