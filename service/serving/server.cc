@@ -127,6 +127,7 @@ absl::StatusOr<std::unique_ptr<BrainServer>> BrainServer::Start(ServerOptions op
   builder.AddChannelArgument(
       GRPC_ARG_KEEPALIVE_TIMEOUT_MS,
       static_cast<int>(absl::ToInt64Milliseconds(options.keepalive_timeout)));
+  // No bandwidth-delay probe pings on streams of one small message a cycle.
   builder.AddChannelArgument(GRPC_ARG_HTTP2_BDP_PROBE, 0);
   builder.RegisterService(server->service_.get());
   builder.RegisterService(server->admin_.get());
