@@ -76,6 +76,7 @@ configMapGenerator:
       - strategies/rules_pressed_shot.textproto
       - strategies/rules_shot0.textproto
       - strategies/rules_attack_fresh.textproto
+      - strategies/rules_attack_fresh_shot.textproto
       - strategies/rules_front_support.textproto
       - strategies/rules_attack_dribble.textproto
       - strategies/rules_attack_dribble_shot.textproto
