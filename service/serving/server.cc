@@ -6,6 +6,7 @@
 #include <sstream>
 #include <utility>
 
+#include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "grpcpp/ext/proto_server_reflection_plugin.h"
@@ -137,7 +138,11 @@ absl::StatusOr<std::unique_ptr<BrainServer>> BrainServer::Start(ServerOptions op
     abandon();
     return absl::UnavailableError(absl::StrCat("cannot listen on ", options.listen_address));
   }
-  server->address_ = absl::StrCat(HostOf(options.listen_address), ":", server->port_);
+  // A Unix socket ("unix:/path", "unix-abstract:name") has no port: its
+  // address is the one asked for.
+  server->address_ = absl::StartsWith(options.listen_address, "unix")
+                         ? options.listen_address
+                         : absl::StrCat(HostOf(options.listen_address), ":", server->port_);
   if (grpc::HealthCheckServiceInterface* health = server->server_->GetHealthCheckService()) {
     health->SetServingStatus(true);
     health->SetServingStatus(kPlayerSessionService, true);

@@ -36,7 +36,8 @@
 namespace ss2d::serving {
 
 struct ServerOptions {
-  // host:port; port 0 picks a free port (see BrainServer::port()).
+  // host:port; port 0 picks a free port (see BrainServer::port()). Or a
+  // Unix socket, "unix:/path/brain.sock" (players on the same host).
   std::string listen_address = "127.0.0.1:50051";
   // Decision worker threads; 0 = the number of hardware threads.
   int workers = 0;
@@ -84,7 +85,7 @@ class BrainServer {
   BrainServer& operator=(const BrainServer&) = delete;
 
   int port() const { return port_; }
-  // "host:port" with the bound port.
+  // "host:port" with the bound port (a Unix socket: listen_address).
   const std::string& address() const { return address_; }
 
   void Shutdown(absl::Duration grace = absl::Seconds(2)) ABSL_LOCKS_EXCLUDED(shutdown_mu_);

@@ -121,9 +121,9 @@ class BrainServerTest : public ::testing::Test {
  protected:
   void SetUp() override { StartServer(ServerOptions{}); }
 
-  void StartServer(ServerOptions options) {
+  void StartServer(ServerOptions options, const std::string& address = "127.0.0.1:0") {
     server_.reset();
-    options.listen_address = "127.0.0.1:0";
+    options.listen_address = address;
     options.workers = 4;
     absl::StatusOr<std::unique_ptr<BrainServer>> server =
         BrainServer::Start(std::move(options), FakeFactories(&counters_));
@@ -149,6 +149,24 @@ class BrainServerTest : public ::testing::Test {
 
 TEST_F(BrainServerTest, ReportsTheBoundPort) {
   EXPECT_EQ(server_->address(), absl::StrCat("127.0.0.1:", server_->port()));
+}
+
+// Players on the brain's host may connect over a Unix socket (one kernel
+// hop fewer than loopback TCP); the session is the same.
+TEST_F(BrainServerTest, UnixSocketSessionIsAnswered) {
+  const std::string path = absl::StrCat(::testing::TempDir(), "/ss2d-brain-", getpid(), ".sock");
+  StartServer(ServerOptions{}, "unix:" + path);
+  EXPECT_EQ(server_->address(), "unix:" + path);
+  PlayerClient client(channel_);
+  ASSERT_TRUE(client.Hello(MakeHello("m-unix", "Alpha", 3)).has_value());
+  for (int i = 1; i <= 5; ++i) {
+    std::optional<pb::Decision> decision = client.Decide(static_cast<uint64_t>(i), 10 + i);
+    ASSERT_TRUE(decision.has_value()) << "decision " << i;
+    EXPECT_EQ(decision->cycle(), 10 + i);
+    EXPECT_EQ(decision->commands().body().dash().power(), 10.0 + i);  // the fake's: the cycle
+  }
+  EXPECT_TRUE(client.Close().ok());
+  EXPECT_EQ(counters_.decides.load(), 5);
 }
 
 TEST_F(BrainServerTest, NormalSessionIsAnsweredInOrder) {
