@@ -1083,6 +1083,9 @@ TEST_F(PlannerTest, AttackStalenessOnlyBeyondItsLine) {
   // found before is still found, some more near their goal (where the
   // default's 0.5 a cycle brings him 2 cycles nearer), and none more at
   // midfield.
+  RuleBasedPlannerOptions stale;
+  stale.attack_staleness_min_x = 60.0;  // beyond the pitch: off
+  const RuleBasedOnBallPlanner plain(stale);
   RuleBasedPlannerOptions fresh;
   fresh.attack_staleness_min_x = 25.0;
   fresh.attack_staleness_factor = 0.0;
@@ -1097,8 +1100,7 @@ TEST_F(PlannerTest, AttackStalenessOnlyBeyondItsLine) {
       o.pos_count = 4;
       w.opponents.push_back(o);
       DecisionContext ctx(w, models_);
-      trusting_only.Add(planner_.BestPass(ctx, 3).has_value(),
-                        trusting.BestPass(ctx, 3).has_value(),
+      trusting_only.Add(plain.BestPass(ctx, 3).has_value(), trusting.BestPass(ctx, 3).has_value(),
                         "x " + std::to_string(x0) + " opponent " + std::to_string(ox));
     }
     trusting_only.ExpectOnlyOnItsSide(x0 >= 25.0);
@@ -1163,9 +1165,12 @@ TEST_F(PlannerTest, DefencePassMarginOnlyBehindItsLine) {
 
 TEST_F(PlannerTest, PressedInTheirBoxTheBlockedShotComesBeforeTheClear) {
   // Boxed in 12 m from their goal, every lane to the mouth covered: no
-  // safe shot, pass or dribble; by default the rules clear, with
-  // pressed_shot_dist 16 they shoot anyway. The same block 30 m out: a
-  // clear either way.
+  // safe shot, pass or dribble; with pressed_shot_dist 0 the rules clear,
+  // with 16 they shoot anyway. The same block 30 m out: a clear either
+  // way.
+  RuleBasedPlannerOptions plain_options;
+  plain_options.pressed_shot_dist = 0.0;
+  RuleBasedOnBallPlanner plain(plain_options);
   RuleBasedPlannerOptions bold_options;
   bold_options.pressed_shot_dist = 16.0;
   RuleBasedOnBallPlanner bold(bold_options);
@@ -1183,9 +1188,9 @@ TEST_F(PlannerTest, PressedInTheirBoxTheBlockedShotComesBeforeTheClear) {
     w.opponents.push_back(Player(false, 1, {51.0, 0.0}, 180.0));
     w.opponents.back().goalie = true;
     DecisionContext ctx(w, models_);
-    ASSERT_FALSE(planner_.BestShot(ctx, 1).has_value()) << dist;
-    ASSERT_FALSE(planner_.BestDribble(ctx).has_value()) << dist;
-    EXPECT_EQ(planner_.Plan(ctx, {}).kind, OnBallAction::Kind::kClear) << dist;
+    ASSERT_FALSE(plain.BestShot(ctx, 1).has_value()) << dist;
+    ASSERT_FALSE(plain.BestDribble(ctx).has_value()) << dist;
+    EXPECT_EQ(plain.Plan(ctx, {}).kind, OnBallAction::Kind::kClear) << dist;
     const OnBallAction a = bold.Plan(ctx, {});
     if (dist <= 16.0) {
       EXPECT_EQ(a.kind, OnBallAction::Kind::kShoot);

@@ -174,8 +174,11 @@ struct RuleBasedPlannerOptions {
   // is) instead of clearing: a blocked shot there is no worse than a clear
   // over their goal line. Session 18, with the dribbles at margin -1 from
   // x 36 (rules_attack_dribble): 44 clears from within 16 m of their goal
-  // in 10 matches and one shot. 0 = off.
-  double pressed_shot_dist = 0.0;
+  // in 10 matches and one shot. 0 = off. 18 with attack_staleness_* below
+  // is the default since session 22 (rules_attack_fresh_shot: 11 goals in
+  // 30 matches, 2.27 conceded a match; the other 70 of that day 0.24
+  // goals and 2.29 conceded a match; see docs/TEAM.md).
+  double pressed_shot_dist = 18.0;
   // With the ball at x >= attack_staleness_min_x, opponents' reach is
   // shortened by attack_staleness_factor (instead of
   // opponent_staleness_factor) times their pos_count: near their goal
@@ -183,8 +186,9 @@ struct RuleBasedPlannerOptions {
   // are 3-10 cycles old, and at 0.5 a cycle they reach every pass into
   // their box (session 22, ctl1: the ball in their box after our kick 30
   // cycles a match, theirs in ours 85, with as much of the ball within 30
-  // m of the goal each). Beyond the pitch = off.
-  double attack_staleness_min_x = 60.0;
+  // m of the goal each). Beyond the pitch = off; 25 and 0 (with
+  // pressed_shot_dist 18) are the default since session 22.
+  double attack_staleness_min_x = 25.0;
   double attack_staleness_factor = 0.0;
 };
 
