@@ -1051,6 +1051,31 @@ struct WiderOnlyCount {
   }
 };
 
+// Our 9 wide at (x0, -20) with 10 free inside at (x0 + 2, -8), and one
+// opponent 3.5 m ahead, `ox` m in from the touch-line side, seen
+// `opponent_pos_count` cycles ago; slid along the pitch with x0. For each
+// ox, `wide` must find every pass `narrow` finds; it must find more only
+// when x0 >= line.
+void ExpectMorePassesOnlyBeyond(const RuleBasedOnBallPlanner& narrow,
+                                const RuleBasedOnBallPlanner& wide, const SkillModels& models,
+                                double line, int opponent_pos_count) {
+  for (const double x0 : {40.0, 0.0}) {
+    WiderOnlyCount wide_only;
+    for (double ox = 2.0; ox <= 12.0; ox += 0.5) {
+      WorldState w = PlayOn(9, {x0, -20.0}, 90.0, {x0, -19.4});
+      w.offside_line_x = 52.5;
+      w.teammates.push_back(Player(true, 10, {x0 + 2.0, -8.0}));
+      PlayerState o = Player(false, 3, {x0 + 3.5, -20.0 + ox});
+      o.pos_count = opponent_pos_count;
+      w.opponents.push_back(o);
+      DecisionContext ctx(w, models);
+      wide_only.Add(narrow.BestPass(ctx, 3).has_value(), wide.BestPass(ctx, 3).has_value(),
+                    "x " + std::to_string(x0) + " opponent " + std::to_string(ox));
+    }
+    wide_only.ExpectOnlyOnItsSide(x0 >= line);
+  }
+}
+
 TEST_F(PlannerTest, AttackPassMarginOnlyBeyondItsLine) {
   // The same lane slid along, at their by-line and at midfield: with
   // attack_pass_min_x 36 and margin 0 every pass found before is still
@@ -1061,20 +1086,8 @@ TEST_F(PlannerTest, AttackPassMarginOnlyBeyondItsLine) {
   RuleBasedPlannerOptions attack;
   attack.attack_pass_min_x = 36.0;
   attack.attack_pass_margin = 0;
-  RuleBasedOnBallPlanner bold(attack);
-  for (const double x0 : {40.0, 0.0}) {
-    WiderOnlyCount bold_only;
-    for (double ox = 2.0; ox <= 12.0; ox += 0.5) {
-      WorldState w = PlayOn(9, {x0, -20.0}, 90.0, {x0, -19.4});
-      w.offside_line_x = 52.5;
-      w.teammates.push_back(Player(true, 10, {x0 + 2.0, -8.0}));
-      w.opponents.push_back(Player(false, 3, {x0 + 3.5, -20.0 + ox}));
-      DecisionContext ctx(w, models_);
-      bold_only.Add(plain.BestPass(ctx, 3).has_value(), bold.BestPass(ctx, 3).has_value(),
-                    "x " + std::to_string(x0) + " opponent " + std::to_string(ox));
-    }
-    bold_only.ExpectOnlyOnItsSide(x0 >= 36.0);
-  }
+  const RuleBasedOnBallPlanner bold(attack);
+  ExpectMorePassesOnlyBeyond(plain, bold, models_, 36.0, /*opponent_pos_count=*/0);
 }
 
 TEST_F(PlannerTest, AttackStalenessOnlyBeyondItsLine) {
@@ -1090,21 +1103,7 @@ TEST_F(PlannerTest, AttackStalenessOnlyBeyondItsLine) {
   fresh.attack_staleness_min_x = 25.0;
   fresh.attack_staleness_factor = 0.0;
   const RuleBasedOnBallPlanner trusting(fresh);
-  for (const double x0 : {40.0, 0.0}) {
-    WiderOnlyCount trusting_only;
-    for (double ox = 2.0; ox <= 12.0; ox += 0.5) {
-      WorldState w = PlayOn(9, {x0, -20.0}, 90.0, {x0, -19.4});
-      w.offside_line_x = 52.5;
-      w.teammates.push_back(Player(true, 10, {x0 + 2.0, -8.0}));
-      PlayerState o = Player(false, 3, {x0 + 3.5, -20.0 + ox});
-      o.pos_count = 4;
-      w.opponents.push_back(o);
-      DecisionContext ctx(w, models_);
-      trusting_only.Add(plain.BestPass(ctx, 3).has_value(), trusting.BestPass(ctx, 3).has_value(),
-                        "x " + std::to_string(x0) + " opponent " + std::to_string(ox));
-    }
-    trusting_only.ExpectOnlyOnItsSide(x0 >= 25.0);
-  }
+  ExpectMorePassesOnlyBeyond(plain, trusting, models_, 25.0, /*opponent_pos_count=*/4);
 }
 
 TEST_F(PlannerTest, AttackDribbleMarginOnlyBeyondItsLine) {
