@@ -140,9 +140,10 @@ absl::StatusOr<std::unique_ptr<BrainServer>> BrainServer::Start(ServerOptions op
   }
   // A Unix socket ("unix:/path", "unix-abstract:name") has no port: its
   // address is the one asked for.
-  server->address_ = absl::StartsWith(options.listen_address, "unix")
-                         ? options.listen_address
-                         : absl::StrCat(HostOf(options.listen_address), ":", server->port_);
+  const bool unix_socket = absl::StartsWith(options.listen_address, "unix:") ||
+                           absl::StartsWith(options.listen_address, "unix-abstract:");
+  server->address_ = unix_socket ? options.listen_address
+                                 : absl::StrCat(HostOf(options.listen_address), ":", server->port_);
   if (grpc::HealthCheckServiceInterface* health = server->server_->GetHealthCheckService()) {
     health->SetServingStatus(true);
     health->SetServingStatus(kPlayerSessionService, true);
