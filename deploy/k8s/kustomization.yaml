@@ -78,6 +78,7 @@ configMapGenerator:
       - strategies/rules_attack_fresh.textproto
       - strategies/rules_attack_fresh_shot.textproto
       - strategies/rules_s21.textproto
+      - strategies/rules_pass_shot.textproto
       - strategies/rules_front_support.textproto
       - strategies/rules_attack_dribble.textproto
       - strategies/rules_attack_dribble_shot.textproto

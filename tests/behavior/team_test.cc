@@ -1162,6 +1162,39 @@ TEST_F(PlannerTest, DefencePassMarginOnlyBehindItsLine) {
   }
 }
 
+TEST_F(PlannerTest, PassShotBonusFindsTheReceiverWithAnOpenShot) {
+  // Outside their box: a forward at their by-line beside the goalie (the
+  // higher field value, no shot from there) and one in front of the goal
+  // 13 m out. The bonus turns the pass to the one with the shot; with three
+  // defenders between him and the goal he has none, and it does not.
+  auto world = [](bool blocked) {
+    WorldState w = PlayOn(7, {30.0, -10.0}, 0.0, {30.6, -10.0});
+    w.teammates.push_back(Player(true, 10, {47.0, -15.0}));
+    w.teammates.push_back(Player(true, 9, {39.0, 1.0}));
+    w.opponents.push_back(Player(false, 1, {51.0, -4.0}, 180.0));
+    if (blocked) {
+      for (int i = 0; i < 3; ++i) {
+        w.opponents.push_back(Player(false, i + 2, {45.0, -3.0 + 3.0 * i}, 180.0));
+      }
+    }
+    return w;
+  };
+  RuleBasedPlannerOptions with;
+  with.pass_shot_bonus = 20.0;
+  const RuleBasedOnBallPlanner shooter_first(with);
+  for (const bool blocked : {false, true}) {
+    const WorldState w = world(blocked);
+    DecisionContext ctx(w, models_);
+    const auto plain = planner_.BestPass(ctx, 3);
+    const auto bonus = shooter_first.BestPass(ctx, 3);
+    ASSERT_TRUE(plain.has_value());
+    ASSERT_TRUE(bonus.has_value());
+    SCOPED_TRACE(blocked ? "blocked" : "open");
+    EXPECT_EQ(plain->receiver_unum, 10);
+    EXPECT_EQ(bonus->receiver_unum, blocked ? 10 : 9);
+  }
+}
+
 TEST_F(PlannerTest, PressedInTheirBoxTheBlockedShotComesBeforeTheClear) {
   // Boxed in 12 m from their goal, every lane to the mouth covered: no
   // safe shot, pass or dribble; with pressed_shot_dist 0 the rules clear,

@@ -74,9 +74,14 @@ double RuleBasedOnBallPlanner::MaxSpeed(const DecisionContext& ctx, double dir,
 }
 
 int RuleBasedOnBallPlanner::OpponentReach(const DecisionContext& ctx, const Vector2D& vel) const {
+  return OpponentReachFrom(ctx, ctx.world().ball.pos, vel);
+}
+
+int RuleBasedOnBallPlanner::OpponentReachFrom(const DecisionContext& ctx, const Vector2D& from,
+                                              const Vector2D& vel) const {
   const WorldState& w = ctx.world();
-  const BallKinematics ball{w.ball.pos, vel};
-  const double factor = w.ball.pos.x >= options_.attack_staleness_min_x
+  const BallKinematics ball{from, vel};
+  const double factor = from.x >= options_.attack_staleness_min_x
                             ? options_.attack_staleness_factor
                             : options_.opponent_staleness_factor;
   int best = kNever;
@@ -88,6 +93,28 @@ int RuleBasedOnBallPlanner::OpponentReach(const DecisionContext& ctx, const Vect
     best = std::min(best, std::max(0, r.cycles - stale));
   }
   return best;
+}
+
+bool RuleBasedOnBallPlanner::OpenShotFrom(const DecisionContext& ctx, const Vector2D& from,
+                                          int head_start) const {
+  const ServerParam& sp = ctx.sp();
+  const Vector2D goal(sp.pitch_length * 0.5, 0.0);
+  if (from.Dist(goal) > options_.shoot_max_dist) return false;
+  // The receiver's shot: two kicks (one to set the ball, one at the fastest
+  // speed the multi-kick planner reaches), so one cycle of delay.
+  const double speed = sp.ball_speed_max * kMultiKickSpeedShare;
+  const double half = sp.goal_width * 0.5 - options_.shoot_post_inset;
+  for (int i = 0; i < options_.shoot_points; ++i) {
+    const double y =
+        options_.shoot_points == 1 ? 0.0 : -half + 2.0 * half * i / (options_.shoot_points - 1);
+    const Vector2D target(goal.x, y);
+    const std::optional<int> travel = ctx.models().ball().CyclesToTravel(target.Dist(from), speed);
+    if (!travel) continue;
+    const int opp = OpponentReachFrom(ctx, from, Vector2D::Polar(speed, (target - from).Angle()));
+    const int margin = (opp == kNever ? 100 : opp - head_start - 1) - *travel;
+    if (margin >= options_.shot_margin) return true;
+  }
+  return false;
 }
 
 int RuleBasedOnBallPlanner::TeammateReach(const DecisionContext& ctx, const Vector2D& vel) const {
@@ -229,7 +256,12 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPassAtMargin(const Decis
         const int opp = OpponentReach(ctx, vel);
         const int margin = (opp == kNever ? 100 : opp - delay) - tr.cycles;
         if (margin < need_margin) continue;
-        const double value = FieldValue(tr.ball_pos, sp) + 0.3 * std::min(margin, 5);
+        double value = FieldValue(tr.ball_pos, sp) + 0.3 * std::min(margin, 5);
+        if (options_.pass_shot_bonus > 0.0 &&
+            OpenShotFrom(ctx, tr.ball_pos,
+                         static_cast<int>(options_.pass_shot_lead_share * tr.cycles) + 1)) {
+          value += options_.pass_shot_bonus;
+        }
         if (!best || value > best->value) {
           OnBallAction a;
           a.kind = OnBallAction::Kind::kPass;

@@ -190,6 +190,16 @@ struct RuleBasedPlannerOptions {
   // pressed_shot_dist 18) are the default since session 22.
   double attack_staleness_min_x = 25.0;
   double attack_staleness_factor = 0.0;
+  // A pass whose receive point is within shoot_max_dist of their goal and
+  // from where the receiver would have a shot that beats every opponent by
+  // shot_margin (opponents given pass_shot_lead_share of the pass's cycles,
+  // plus one for the receiver's control, to move first) scores
+  // pass_shot_bonus more: the one-step planner otherwise values a pass only
+  // by where it lands, and near their box a dribble forward beats the square
+  // pass to a free forward (session 22: 3.3 of our passes a match in their
+  // third, helios-base's 18-20; 1.3 shots a match against 3.7). 0 = off.
+  double pass_shot_bonus = 0.0;
+  double pass_shot_lead_share = 0.5;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
@@ -232,6 +242,13 @@ class RuleBasedOnBallPlanner : public OnBallPlanner {
   // ball's position with `vel` (staleness-adjusted), and the same for a
   // teammate (InterceptResult::kNever when not reachable).
   int OpponentReach(const DecisionContext& ctx, const Vector2D& vel) const;
+  // The same for a ball kicked with `vel` from `from` (the staleness share
+  // by from.x).
+  int OpponentReachFrom(const DecisionContext& ctx, const Vector2D& from,
+                        const Vector2D& vel) const;
+  // Whether a receiver with the ball at `from` would have a shot that beats
+  // every opponent by shot_margin after they had `head_start` cycles.
+  bool OpenShotFrom(const DecisionContext& ctx, const Vector2D& from, int head_start) const;
   // Cycles the fastest teammate other than the kicker (seen within
   // max_receiver_pos_count) needs for the same ball.
   int TeammateReach(const DecisionContext& ctx, const Vector2D& vel) const;
