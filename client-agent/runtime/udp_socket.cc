@@ -5,6 +5,7 @@
 #include <netdb.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -22,6 +23,9 @@ absl::Status ErrnoStatus(const char* what) {
 sockaddr* AsSockaddr(sockaddr_in* addr) { return reinterpret_cast<sockaddr*>(addr); }
 
 constexpr size_t kMaxDatagram = 8192;
+// SO_RCVTIMEO runs on the kernel's tick (rounded up by up to a tick, 4 ms
+// at HZ 250): waits shorter than this poll() instead.
+constexpr int kMinBlockingTimeoutMs = 20;
 
 }  // namespace
 
@@ -46,7 +50,9 @@ absl::StatusOr<std::unique_ptr<UdpSocket>> UdpSocket::Open(const std::string& ho
     freeaddrinfo(result);
   }
 
-  const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  // Blocking, with a receive timeout (Receive); reads that must not wait
+  // and every send pass MSG_DONTWAIT.
+  const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   if (fd < 0) return ErrnoStatus("socket");
   sockaddr_in local{};
   local.sin_family = AF_INET;
@@ -67,7 +73,7 @@ absl::Status UdpSocket::Send(std::string_view text) {
   std::string buffer(text);
   buffer.push_back('\0');
   const ssize_t sent =
-      sendto(fd_, buffer.data(), buffer.size(), 0, AsSockaddr(&peer_), sizeof(peer_));
+      sendto(fd_, buffer.data(), buffer.size(), MSG_DONTWAIT, AsSockaddr(&peer_), sizeof(peer_));
   if (sent < 0) return ErrnoStatus("sendto");
   if (static_cast<size_t>(sent) != buffer.size()) {
     return absl::UnavailableError("sendto: short write");
@@ -76,31 +82,53 @@ absl::Status UdpSocket::Send(std::string_view text) {
 }
 
 absl::StatusOr<std::optional<Datagram>> UdpSocket::Receive(int timeout_ms) {
-  // The socket is non-blocking: read first and poll only when nothing is
-  // queued. rcssserver sends a cycle's sense_body, see, hear and think in a
-  // burst, so each of them after the first costs one syscall, not two.
-  absl::StatusOr<std::optional<Datagram>> queued = ReceiveQueued();
-  if (!queued.ok() || queued->has_value() || timeout_ms <= 0) return queued;
-  pollfd pfd{};
-  pfd.fd = fd_;
-  pfd.events = POLLIN;
-  const int ready = poll(&pfd, 1, timeout_ms);
-  if (ready < 0) {
-    if (errno == EINTR) return std::optional<Datagram>();
-    return ErrnoStatus("poll");
+  if (timeout_ms <= 0) return ReceiveOnce(MSG_DONTWAIT);
+  if (timeout_ms < kMinBlockingTimeoutMs) {
+    // Short waits (real-time mode's wait for the see) poll(), to the
+    // millisecond: read first, and poll only when nothing is queued.
+    absl::StatusOr<std::optional<Datagram>> queued = ReceiveOnce(MSG_DONTWAIT);
+    if (!queued.ok() || queued->has_value()) return queued;
+    pollfd pfd{};
+    pfd.fd = fd_;
+    pfd.events = POLLIN;
+    const int ready = poll(&pfd, 1, timeout_ms);
+    if (ready < 0) {
+      if (errno == EINTR) return std::optional<Datagram>();
+      return ErrnoStatus("poll");
+    }
+    if (ready == 0) return std::optional<Datagram>();
+    return ReceiveOnce(MSG_DONTWAIT);
   }
-  if (ready == 0) return std::optional<Datagram>();
-  return ReceiveQueued();
+  // Longer waits block in recvfrom up to the socket's receive timeout
+  // (SO_RCVTIMEO). With the timeout of the last wait one recvfrom returns a
+  // queued datagram or waits for the next: in synch mode every wait is the
+  // same, so a cycle's datagrams cost one system call each, where a read
+  // that finds nothing, a poll() and the read again cost three per
+  // wake-up. A new timeout is set only when nothing is queued.
+  if (timeout_ms != receive_timeout_ms_) {
+    absl::StatusOr<std::optional<Datagram>> queued = ReceiveOnce(MSG_DONTWAIT);
+    if (!queued.ok() || queued->has_value()) return queued;
+    timeval tv{};
+    tv.tv_sec = timeout_ms / 1000;
+    tv.tv_usec = static_cast<suseconds_t>(timeout_ms % 1000) * 1000;
+    if (setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof(tv)) != 0) {
+      return ErrnoStatus("setsockopt(SO_RCVTIMEO)");
+    }
+    receive_timeout_ms_ = timeout_ms;
+  }
+  return ReceiveOnce(0);
 }
 
-absl::StatusOr<std::optional<Datagram>> UdpSocket::ReceiveQueued() {
+absl::StatusOr<std::optional<Datagram>> UdpSocket::ReceiveOnce(int flags) {
   char buffer[kMaxDatagram + 1];
   Datagram datagram;
   socklen_t from_len = sizeof(datagram.from);
-  const ssize_t n = recvfrom(fd_, buffer, kMaxDatagram, 0, AsSockaddr(&datagram.from), &from_len);
+  const ssize_t n =
+      recvfrom(fd_, buffer, kMaxDatagram, flags, AsSockaddr(&datagram.from), &from_len);
   if (n < 0) {
-    // ECONNREFUSED: an ICMP port-unreachable from an earlier send (nobody
-    // listens there yet); it is not fatal for a UDP client.
+    // EAGAIN: nothing queued, or the receive timeout ran out. ECONNREFUSED:
+    // an ICMP port-unreachable from an earlier send (nobody listens there
+    // yet); it is not fatal for a UDP client.
     if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR || errno == ECONNREFUSED) {
       return std::optional<Datagram>();
     }

@@ -1,10 +1,13 @@
-// UdpSocket: the proxy's one non-blocking UDP socket towards rcssserver.
+// UdpSocket: the proxy's one UDP socket towards rcssserver.
 //
 // Contract: Open() binds an ephemeral local port (127.0.0.1 when the server
 // is on loopback, any address otherwise) and sets the server's init address
 // as the peer. Send() writes one NUL-terminated datagram to the current
-// peer. Receive() returns a queued datagram at once (one recvfrom), else
-// waits with poll() up to the given timeout and never blocks longer. After
+// peer and never blocks. Receive() returns a queued datagram at once, else
+// waits up to the given timeout: short ones with poll(), never longer;
+// from 20 ms in recvfrom with the socket's receive timeout, which may run
+// a kernel tick (a few ms) over; with the same timeout as the last call
+// that is one recvfrom whether a datagram is queued or not. After
 // the init reply, UseSenderAsPeer() switches the peer to the address the
 // reply came from (rcssserver's dedicated port for this player).
 // Not thread-safe: owned by the UDP loop.
@@ -45,10 +48,11 @@ class UdpSocket {
 
  private:
   UdpSocket(int fd, const sockaddr_in& peer) : fd_(fd), peer_(peer) {}
-  // One recvfrom; nullopt when nothing is queued.
-  absl::StatusOr<std::optional<Datagram>> ReceiveQueued();
+  // One recvfrom with `flags`; nullopt when nothing came (EAGAIN).
+  absl::StatusOr<std::optional<Datagram>> ReceiveOnce(int flags);
   int fd_;
   sockaddr_in peer_;
+  int receive_timeout_ms_ = 0;  // SO_RCVTIMEO now; 0 = none set (blocks)
 };
 
 }  // namespace ss2d::agent

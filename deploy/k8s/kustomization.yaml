@@ -79,6 +79,9 @@ configMapGenerator:
       - strategies/rules_attack_fresh_shot.textproto
       - strategies/rules_s21.textproto
       - strategies/rules_pass_shot.textproto
+      - strategies/rules_front_ahead.textproto
+      - strategies/rules_front_ahead_pass_shot.textproto
+      - strategies/rules_front_ahead_tackle.textproto
       - strategies/rules_front_support.textproto
       - strategies/rules_attack_dribble.textproto
       - strategies/rules_attack_dribble_shot.textproto

@@ -37,6 +37,12 @@ add_test(NAME prometheus_scrape COMMAND prometheus_test)
 set_tests_properties(prometheus_scrape PROPERTIES LABELS "prometheus;e2e" TIMEOUT 120
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
+# UdpSocket's wait paths against a plain UDP socket on 127.0.0.1.
+ss2d_test(udp_socket_test
+  SRCS udp_socket_test.cc
+  DEPS ss2d_agent_runtime
+  LABELS agent)
+
 # BrainClient's contract against the in-process fake brain (127.0.0.1).
 ss2d_test(brain_client_test
   SRCS
