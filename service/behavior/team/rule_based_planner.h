@@ -198,6 +198,9 @@ struct RuleBasedPlannerOptions {
   // by where it lands, and near their box a dribble forward beats the square
   // pass to a free forward (session 22: 3.3 of our passes a match in their
   // third, helios-base's 18-20; 1.3 shots a match against 3.7). 0 = off.
+  // Session 23, replayed open-loop over one match of the default at 15: it
+  // changed none of 741 on-ball decisions (no pass the margins allow
+  // reached a teammate with a shot).
   double pass_shot_bonus = 0.0;
   double pass_shot_lead_share = 0.5;
 };
