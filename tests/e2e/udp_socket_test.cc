@@ -4,53 +4,19 @@
 // with nothing queued returns empty, not before its timeout and not never.
 #include "client-agent/runtime/udp_socket.h"
 
-#include <arpa/inet.h>
 #include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <chrono>
+#include <optional>
 #include <string>
 
 #include "gtest/gtest.h"
+#include "tests/e2e/test_udp_socket.h"
 
 namespace ss2d::agent {
 namespace {
 
-class FakeServerSocket {
- public:
-  FakeServerSocket() {
-    fd_ = socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    addr.sin_port = 0;
-    bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr));
-    socklen_t len = sizeof(addr);
-    getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len);
-    port_ = ntohs(addr.sin_port);
-  }
-  ~FakeServerSocket() { close(fd_); }
-  int port() const { return port_; }
-  // Waits for one datagram and remembers its sender.
-  std::string Receive() {
-    char buffer[256];
-    socklen_t len = sizeof(client_);
-    const ssize_t n =
-        recvfrom(fd_, buffer, sizeof(buffer), 0, reinterpret_cast<sockaddr*>(&client_), &len);
-    return n > 0 ? std::string(buffer, static_cast<size_t>(n)) : std::string();
-  }
-  void Send(const std::string& text) {
-    const std::string with_nul = text + '\0';
-    sendto(fd_, with_nul.data(), with_nul.size(), 0, reinterpret_cast<sockaddr*>(&client_),
-           sizeof(client_));
-  }
-
- private:
-  int fd_ = -1;
-  int port_ = 0;
-  sockaddr_in client_{};
-};
+using e2e::TestSocket;
 
 double MsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -58,7 +24,7 @@ double MsSince(std::chrono::steady_clock::time_point start) {
 }
 
 TEST(UdpSocketTest, EveryWaitPathReturnsTheDatagramsInOrder) {
-  FakeServerSocket server;
+  TestSocket server;
   auto socket = UdpSocket::Open("127.0.0.1", server.port());
   ASSERT_TRUE(socket.ok()) << socket.status();
   UdpSocket& s = **socket;
@@ -67,11 +33,12 @@ TEST(UdpSocketTest, EveryWaitPathReturnsTheDatagramsInOrder) {
   EXPECT_FALSE(empty->has_value());
 
   ASSERT_TRUE(s.Send("(init T (version 18))").ok());
-  EXPECT_EQ(server.Receive(), std::string("(init T (version 18))") + '\0');
+  sockaddr_in client{};
+  EXPECT_EQ(server.Receive(1000, &client), "(init T (version 18))");
   // A burst, as rcssserver sends a cycle's messages; read with the long
   // wait, the short one and none, in turn, and the long one again.
   for (const std::string m : {"(sense_body 1)", "(see 1)", "(hear 1 referee play_on)", "(think)"}) {
-    server.Send(m);
+    server.Send(m, client);
   }
   const int waits[] = {100, 5, 0, 100};
   const char* expected[] = {"(sense_body 1)", "(see 1)", "(hear 1 referee play_on)", "(think)"};
@@ -87,7 +54,7 @@ TEST(UdpSocketTest, EveryWaitPathReturnsTheDatagramsInOrder) {
     EXPECT_EQ(d->text, expected[i]);
   }
   // Sent while the socket waits with the receive timeout.
-  server.Send("(sense_body 2)");
+  server.Send("(sense_body 2)", client);
   auto next = s.Receive(200);
   ASSERT_TRUE(next.ok());
   ASSERT_TRUE(next->has_value());
@@ -95,7 +62,7 @@ TEST(UdpSocketTest, EveryWaitPathReturnsTheDatagramsInOrder) {
 }
 
 TEST(UdpSocketTest, AWaitWithNothingQueuedEndsAtItsTimeout) {
-  FakeServerSocket server;
+  TestSocket server;
   auto socket = UdpSocket::Open("127.0.0.1", server.port());
   ASSERT_TRUE(socket.ok()) << socket.status();
   for (const int timeout_ms : {60, 8, 60, 30}) {
