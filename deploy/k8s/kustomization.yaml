@@ -80,7 +80,6 @@ configMapGenerator:
       - strategies/rules_s21.textproto
       - strategies/rules_pass_shot.textproto
       - strategies/rules_front_ahead.textproto
-      - strategies/rules_front_ahead_tackle.textproto
       - strategies/rules_front_support.textproto
       - strategies/rules_attack_dribble.textproto
       - strategies/rules_attack_dribble_shot.textproto
