@@ -83,31 +83,30 @@ absl::Status UdpSocket::Send(std::string_view text) {
 
 absl::StatusOr<std::optional<Datagram>> UdpSocket::Receive(int timeout_ms) {
   if (timeout_ms <= 0) return ReceiveOnce(MSG_DONTWAIT);
-  if (timeout_ms < kMinBlockingTimeoutMs) {
-    // Short waits (real-time mode's wait for the see) poll(), to the
-    // millisecond: read first, and poll only when nothing is queued.
+  // Waits of kMinBlockingTimeoutMs and more block in recvfrom up to the
+  // socket's receive timeout (SO_RCVTIMEO). With the timeout of the last
+  // wait one recvfrom returns a queued datagram or waits for the next: in
+  // synch mode every wait is the same, so a cycle's datagrams cost one
+  // system call each, where a read that finds nothing, a poll() and the read
+  // again cost three per wake-up. Shorter waits (real-time mode's wait for
+  // the see) poll(), to the millisecond. Either way a queued datagram is
+  // read first, without a new timeout or a poll.
+  const bool blocking = timeout_ms >= kMinBlockingTimeoutMs;
+  if (!blocking || timeout_ms != receive_timeout_ms_) {
     absl::StatusOr<std::optional<Datagram>> queued = ReceiveOnce(MSG_DONTWAIT);
     if (!queued.ok() || queued->has_value()) return queued;
-    pollfd pfd{};
-    pfd.fd = fd_;
-    pfd.events = POLLIN;
-    const int ready = poll(&pfd, 1, timeout_ms);
-    if (ready < 0) {
-      if (errno == EINTR) return std::optional<Datagram>();
-      return ErrnoStatus("poll");
+    if (!blocking) {
+      pollfd pfd{};
+      pfd.fd = fd_;
+      pfd.events = POLLIN;
+      const int ready = poll(&pfd, 1, timeout_ms);
+      if (ready < 0) {
+        if (errno == EINTR) return std::optional<Datagram>();
+        return ErrnoStatus("poll");
+      }
+      if (ready == 0) return std::optional<Datagram>();
+      return ReceiveOnce(MSG_DONTWAIT);
     }
-    if (ready == 0) return std::optional<Datagram>();
-    return ReceiveOnce(MSG_DONTWAIT);
-  }
-  // Longer waits block in recvfrom up to the socket's receive timeout
-  // (SO_RCVTIMEO). With the timeout of the last wait one recvfrom returns a
-  // queued datagram or waits for the next: in synch mode every wait is the
-  // same, so a cycle's datagrams cost one system call each, where a read
-  // that finds nothing, a poll() and the read again cost three per
-  // wake-up. A new timeout is set only when nothing is queued.
-  if (timeout_ms != receive_timeout_ms_) {
-    absl::StatusOr<std::optional<Datagram>> queued = ReceiveOnce(MSG_DONTWAIT);
-    if (!queued.ok() || queued->has_value()) return queued;
     timeval tv{};
     tv.tv_sec = timeout_ms / 1000;
     tv.tv_usec = static_cast<suseconds_t>(timeout_ms % 1000) * 1000;

@@ -95,6 +95,13 @@ int RuleBasedOnBallPlanner::OpponentReachFrom(const DecisionContext& ctx, const 
   return best;
 }
 
+Vector2D RuleBasedOnBallPlanner::ShootPoint(const ServerParam& sp, int i) const {
+  const double half = sp.goal_width * 0.5 - options_.shoot_post_inset;
+  const double y =
+      options_.shoot_points == 1 ? 0.0 : -half + 2.0 * half * i / (options_.shoot_points - 1);
+  return {sp.pitch_length * 0.5, y};
+}
+
 bool RuleBasedOnBallPlanner::OpenShotFrom(const DecisionContext& ctx, const Vector2D& from,
                                           int head_start) const {
   const ServerParam& sp = ctx.sp();
@@ -103,11 +110,8 @@ bool RuleBasedOnBallPlanner::OpenShotFrom(const DecisionContext& ctx, const Vect
   // The receiver's shot: two kicks (one to set the ball, one at the fastest
   // speed the multi-kick planner reaches), so one cycle of delay.
   const double speed = sp.ball_speed_max * kMultiKickSpeedShare;
-  const double half = sp.goal_width * 0.5 - options_.shoot_post_inset;
   for (int i = 0; i < options_.shoot_points; ++i) {
-    const double y =
-        options_.shoot_points == 1 ? 0.0 : -half + 2.0 * half * i / (options_.shoot_points - 1);
-    const Vector2D target(goal.x, y);
+    const Vector2D target = ShootPoint(sp, i);
     const std::optional<int> travel = ctx.models().ball().CyclesToTravel(target.Dist(from), speed);
     if (!travel) continue;
     const int opp = OpponentReachFrom(ctx, from, Vector2D::Polar(speed, (target - from).Angle()));
@@ -144,13 +148,10 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestShotAtMargin(const Decis
   if (w.ball.pos.Dist(goal) > max_dist) return std::nullopt;
   const KickModel& km = ctx.models().kick(w.self.type_id);
   const KickGeometry g{w.self.pos, w.self.body, w.ball.pos, w.ball.vel};
-  const double half = sp.goal_width * 0.5 - options_.shoot_post_inset;
   std::optional<OnBallAction> best;
   int best_margin = std::numeric_limits<int>::min();
   for (int i = 0; i < options_.shoot_points; ++i) {
-    const double y =
-        options_.shoot_points == 1 ? 0.0 : -half + 2.0 * half * i / (options_.shoot_points - 1);
-    const Vector2D target(goal.x, y);
+    const Vector2D target = ShootPoint(sp, i);
     const double dir = (target - w.ball.pos).Angle();
     const double speed = MaxSpeed(ctx, dir, max_kicks);
     if (speed < 1.0) continue;
@@ -164,7 +165,7 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestShotAtMargin(const Decis
     if (margin < need_margin) continue;
     // Prefer the larger margin, then the point nearer the middle.
     if (margin > best_margin ||
-        (margin == best_margin && best && std::fabs(y) < std::fabs(best->target.y))) {
+        (margin == best_margin && best && std::fabs(target.y) < std::fabs(best->target.y))) {
       best_margin = margin;
       OnBallAction a;
       a.kind = OnBallAction::Kind::kShoot;

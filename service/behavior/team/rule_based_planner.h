@@ -249,6 +249,9 @@ class RuleBasedOnBallPlanner : public OnBallPlanner {
   // by from.x).
   int OpponentReachFrom(const DecisionContext& ctx, const Vector2D& from,
                         const Vector2D& vel) const;
+  // The i-th of shoot_points points across their goal mouth, shoot_post_inset
+  // inside the posts.
+  Vector2D ShootPoint(const ServerParam& sp, int i) const;
   // Whether a receiver with the ball at `from` would have a shot that beats
   // every opponent by shot_margin after they had `head_start` cycles.
   bool OpenShotFrom(const DecisionContext& ctx, const Vector2D& from, int head_start) const;
