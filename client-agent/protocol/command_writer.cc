@@ -206,4 +206,6 @@ std::string WriteReconnect(std::string_view team_name, int unum) {
 
 std::string WriteBye() { return "(bye)"; }
 
+std::string WriteEarForOpponents(bool on) { return on ? "(ear (on opp))" : "(ear (off opp))"; }
+
 }  // namespace ss2d::agent

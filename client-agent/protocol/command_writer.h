@@ -40,6 +40,9 @@ std::string FormatNumber(double value);
 std::string WriteInit(std::string_view team_name, int version, bool goalie);
 std::string WriteReconnect(std::string_view team_name, int unum);
 std::string WriteBye();
+// (ear (on|off opp)): whether the server sends this player the opponents'
+// say messages.
+std::string WriteEarForOpponents(bool on);
 
 }  // namespace ss2d::agent
 

@@ -32,6 +32,9 @@ ABSL_FLAG(int, see_wait_ms, 30,
           "real-time mode: decide this long after sense_body when no see came, ms");
 ABSL_FLAG(int, server_timeout_ms, 5000,
           "exit when the server has been silent this long (it went away), ms");
+ABSL_FLAG(bool, hear_opponents, false,
+          "keep the opponents' say messages (default: (ear (off opp)) after init; the brain "
+          "does not read them)");
 ABSL_FLAG(bool, use_fullstate, false, "ask the brain to use fullstate when the server sends it");
 ABSL_FLAG(std::string, stats_file, "", "write a JSON summary of the proxy's stats here at exit");
 ABSL_FLAG(std::string, ready_file, "",
@@ -68,6 +71,7 @@ int main(int argc, char** argv) {
   config.server.port = absl::GetFlag(FLAGS_port);
   config.server.team = absl::GetFlag(FLAGS_team);
   config.server.goalie = absl::GetFlag(FLAGS_goalie);
+  config.server.hear_opponents = absl::GetFlag(FLAGS_hear_opponents);
   config.server.reconnect_unum =
       absl::GetFlag(FLAGS_reconnect) ? absl::GetFlag(FLAGS_unum_hint) : 0;
   config.unum_hint = absl::GetFlag(FLAGS_unum_hint);

@@ -70,6 +70,11 @@ absl::Status ServerConnection::Connect() {
   }
   Log(LogLevel::kInfo,
       absl::StrCat("connected: ", reply->text, " (server port ", socket_->peer_port(), ")"));
+  if (!options_.hear_opponents) {
+    if (absl::Status sent = socket_->Send(WriteEarForOpponents(false)); !sent.ok()) {
+      Log(LogLevel::kWarning, absl::StrCat("sending (ear (off opp)) failed: ", sent.message()));
+    }
+  }
 
   // Parameters until the first other message.
   while (true) {

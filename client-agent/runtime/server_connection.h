@@ -43,6 +43,10 @@ struct ServerOptions {
   int init_attempt_timeout_ms = 1000;
   // How long to wait for each further parameter message after the reply.
   int param_gap_timeout_ms = 500;
+  // false: (ear (off opp)) right after the server's reply. The brain reads
+  // no opponent's say, and each one the server sends is a datagram and a
+  // wake-up of the proxy (0.9 a cycle against helios-base).
+  bool hear_opponents = false;
 };
 
 class ServerConnection {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/str_join.h"
 #include "gtest/gtest.h"
 #include "tests/e2e/child_process.h"
 #include "tests/e2e/command_checker.h"
@@ -153,6 +154,12 @@ TEST_P(SynchReplayTest, EveryThinkAnsweredByTheBrainWithCommandsAndDone) {
   ExpectAllAnswered(result, /*synch=*/true, log);
   EXPECT_TRUE(result.got_bye);
   EXPECT_EQ(result.sent_to_init_port_after_init, 0);
+  // The opponents' say is switched off once, before the first think, on
+  // the dedicated port.
+  EXPECT_EQ(std::count(result.before_first_point.begin(), result.before_first_point.end(),
+                       "(ear (off opp))"),
+            1)
+      << absl::StrJoin(result.before_first_point, " | ");
 
   const std::string stats = ReadFile(dir_ + "/agent_stats.json");
   EXPECT_EQ(StatValue(stats, "decisions"), thinks) << stats;
@@ -410,9 +417,14 @@ TEST_F(E2eTest, ReconnectFlagSendsReconnectAndKeepsTheUnum) {
   auto server = FakeRcssserver::Start(*transcript, FakeServerOptions());
   ASSERT_TRUE(server.ok()) << server.status();
   const std::string log = RunAgentToEnd(
-      **server, brain.port(), {"--reconnect", "--unum_hint=5", "--decision_deadline_ms=200"});
+      **server, brain.port(),
+      {"--reconnect", "--unum_hint=5", "--decision_deadline_ms=200", "--hear_opponents"});
   if (HasFatalFailure()) return;
   EXPECT_EQ((*server)->result().init, "(reconnect E2E 5)");
+  // --hear_opponents keeps the server's default: no ear command.
+  for (const std::string& d : (*server)->result().before_first_point) {
+    EXPECT_EQ(d.find("(ear"), std::string::npos) << d;
+  }
   ExpectAllAnswered((*server)->result(), /*synch=*/true, log, /*require_body=*/true);
   EXPECT_EQ(brain.hello().unum(), 5);
   EXPECT_TRUE(brain.hello().init().init().reconnect());

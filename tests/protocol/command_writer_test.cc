@@ -234,6 +234,8 @@ TEST(CommandWriterTest, InitReconnectBye) {
   EXPECT_EQ(WriteInit("TestTeam", 18, true), "(init TestTeam (version 18) (goalie))");
   EXPECT_EQ(WriteReconnect("TestTeam", 7), "(reconnect TestTeam 7)");
   EXPECT_EQ(WriteBye(), "(bye)");
+  EXPECT_EQ(WriteEarForOpponents(false), "(ear (off opp))");
+  EXPECT_EQ(WriteEarForOpponents(true), "(ear (on opp))");
 }
 
 }  // namespace

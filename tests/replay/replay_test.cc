@@ -20,6 +20,8 @@
 #include "service/serving/recording_reader.h"
 #include "service/serving/session_recorder.h"
 #include "service/serving/session_registry.h"
+#include "service/strategy/strategy_files.h"
+#include "service/strategy/strategy_store.h"
 #include "tools/replay/replayer.h"
 
 namespace ss2d::serving {
@@ -344,6 +346,67 @@ TEST(ReplayTest, RecordedSessionReplaysToTheSameDecisions) {
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.status().message().find("unknown strategy 'no_such_strategy'"),
             std::string::npos);
+}
+
+// --strategy_dir: the replay resolves strategies as the brain does, from
+// the files first, so a recorded match can be replayed against a file.
+TEST(ReplayTest, StrategyFilesReplaceTheRecordedStrategyAndCanBeNamed) {
+  const std::string dir = TempDir("replay_files");
+  std::filesystem::create_directories(dir + "/rec");
+  const int decisions = RecordTranscript(dir + "/rec", "");
+  ASSERT_GT(decisions, 20);
+  absl::StatusOr<Recording> recording = ReadRecording(RecordingFiles(dir + "/rec")->front());
+  ASSERT_TRUE(recording.ok()) << recording.status();
+  const std::string files = dir + "/strategies";
+  std::filesystem::create_directories(files);
+  std::ofstream(files + "/same.textproto") << "name: \"same\"\nbase: \"rules\"\n";
+  std::ofstream(files + "/other.textproto") << "name: \"other\"\nbase: \"baseline\"\n";
+  auto load = [&files]() {
+    auto store = std::make_shared<StrategyStore>();
+    StrategyFiles::Options options;
+    options.dir = files;
+    options.poll = absl::ZeroDuration();
+    absl::StatusOr<std::unique_ptr<StrategyFiles>> opened = StrategyFiles::Open(options, store);
+    EXPECT_TRUE(opened.ok()) << opened.status();
+    if (opened.ok()) {
+      EXPECT_TRUE((*opened)->initial_report().errors.empty());
+    }
+    return store;
+  };
+
+  replay::ReplayOptions same;
+  same.strategies = load();
+  same.strategy = "same";
+  absl::StatusOr<replay::SessionReplay> replayed = replay::Replay(*recording, same);
+  ASSERT_TRUE(replayed.ok()) << replayed.status();
+  EXPECT_EQ(replayed->strategy, "same");
+  EXPECT_EQ(replayed->identical, replayed->decisions.size()) << replayed->first_difference;
+
+  replay::ReplayOptions other;
+  other.strategies = load();
+  other.strategy = "other";
+  replayed = replay::Replay(*recording, other);
+  ASSERT_TRUE(replayed.ok()) << replayed.status();
+  EXPECT_EQ(replayed->strategy, "other");
+  EXPECT_LT(replayed->identical, replayed->decisions.size());
+
+  // A file named like the recorded strategy replaces it without --strategy.
+  std::ofstream(files + "/rules.textproto") << "name: \"rules\"\nbase: \"baseline\"\n";
+  replay::ReplayOptions recorded_name;
+  recorded_name.strategies = load();
+  replayed = replay::Replay(*recording, recorded_name);
+  ASSERT_TRUE(replayed.ok()) << replayed.status();
+  EXPECT_EQ(replayed->strategy, "rules");
+  EXPECT_LT(replayed->identical, replayed->decisions.size());
+
+  replay::ReplayOptions unknown;
+  unknown.strategies = load();
+  unknown.strategy = "no_such_file";
+  absl::StatusOr<replay::SessionReplay> refused = replay::Replay(*recording, unknown);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.status().message().find("unknown strategy 'no_such_file'"), std::string::npos)
+      << refused.status();
+  EXPECT_NE(refused.status().message().find(" other"), std::string::npos) << refused.status();
 }
 
 TEST(ReplayTest, ChainStrategyRecordingReplaysIdentically) {

@@ -2,8 +2,8 @@
 // through the brain's world model and strategy and prints whether every
 // decision came out the same, and a latency summary per stage.
 //
-//   ss2d-replay [--strategy NAME] [--per_decision] [--trace FILE] [--world_trace DIR]
-//               [--expect_identical] [--allow_truncated] PATH...
+//   ss2d-replay [--strategy_dir DIR] [--strategy NAME] [--per_decision] [--trace FILE]
+//               [--world_trace DIR] [--expect_identical] [--allow_truncated] PATH...
 //   ss2d-replay --cut_to_cycle C --out DIR PATH...     (shorten recordings)
 //
 // PATH: a .ss2drec file or a directory of them. Exit codes: 0 done; 1 a
@@ -20,13 +20,18 @@
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
 #include "absl/strings/str_cat.h"
+#include "service/behavior/strategy_factory.h"
 #include "service/serving/decision_trace.h"
 #include "service/serving/recording_reader.h"
 #include "service/serving/session_recorder.h"
+#include "service/strategy/strategy_files.h"
 #include "tools/replay/replayer.h"
 
 ABSL_FLAG(std::string, strategy, "",
           "replay against this strategy (by name) instead of the recorded one");
+ABSL_FLAG(std::string, strategy_dir, "",
+          "load the strategy files of this directory (as ss2d-brain --strategy_dir): the "
+          "recorded strategy's name, and --strategy, resolve to them first");
 ABSL_FLAG(bool, per_decision, false,
           "print one line per decision: file, cycle, seq, identical, replayed and recorded "
           "world_update/decide/total us");
@@ -85,7 +90,8 @@ int Cut(const std::vector<ss2d::serving::Recording>& recordings, int cycle,
 
 int main(int argc, char** argv) {
   absl::SetProgramUsageMessage(
-      "ss2d-replay [--strategy NAME] [--per_decision] [--trace FILE] PATH...: replay session "
+      "ss2d-replay [--strategy_dir DIR] [--strategy NAME] [--per_decision] [--trace FILE] PATH...: "
+      "replay session "
       "recordings (ss2d-brain --record_dir) offline and report identical decisions and "
       "latencies");
   std::vector<char*> args = absl::ParseCommandLine(argc, argv);
@@ -144,6 +150,26 @@ int main(int argc, char** argv) {
 
   ss2d::replay::ReplayOptions options;
   options.strategy = absl::GetFlag(FLAGS_strategy);
+  std::unique_ptr<ss2d::StrategyFiles> strategy_files;
+  if (const std::string dir = absl::GetFlag(FLAGS_strategy_dir); !dir.empty()) {
+    ss2d::StrategyStore::Options store;
+    store.default_name = ss2d::kDefaultStrategyName;
+    options.strategies = std::make_shared<ss2d::StrategyStore>(std::move(store));
+    ss2d::StrategyFiles::Options watch;
+    watch.dir = dir;
+    watch.poll = absl::ZeroDuration();  // read once
+    absl::StatusOr<std::unique_ptr<ss2d::StrategyFiles>> opened =
+        ss2d::StrategyFiles::Open(watch, options.strategies);
+    if (!opened.ok()) {
+      std::fprintf(stderr, "ss2d-replay: --strategy_dir %s: %s\n", dir.c_str(),
+                   std::string(opened.status().message()).c_str());
+      return 2;
+    }
+    strategy_files = *std::move(opened);
+    for (const ss2d::StrategyFileError& error : strategy_files->initial_report().errors) {
+      std::fprintf(stderr, "ss2d-replay: strategy file rejected: %s\n", error.ToString().c_str());
+    }
+  }
   options.world_trace_dir = absl::GetFlag(FLAGS_world_trace);
   options.perception.players.sustain_vel_cycles = absl::GetFlag(FLAGS_player_sustain_vel_cycles);
   if (options.perception.players.sustain_vel_cycles < 0) {

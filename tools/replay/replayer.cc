@@ -40,10 +40,25 @@ absl::StatusOr<SessionReplay> Replay(const serving::Recording& recording,
   if (recording.entries.empty() || !recording.entries.front().has_hello()) {
     return absl::InvalidArgumentError(absl::StrCat(recording.path, ": no Hello"));
   }
-  serving::SessionFactories factories = serving::DefaultSessionFactories();
+  serving::SessionFactories factories = serving::DefaultSessionFactories(options.strategies);
   factories.world_trace_dir = options.world_trace_dir;
   factories.world_model = serving::WorldModelFactoryWith(options.perception);
-  if (!options.strategy.empty()) {
+  if (options.strategies != nullptr && !options.strategy.empty()) {
+    if (options.strategies->Find(options.strategy) == nullptr) {
+      std::string known;
+      for (const auto& definition : options.strategies->List()) {
+        absl::StrAppend(&known, " ", definition->name);
+      }
+      return absl::InvalidArgumentError(
+          absl::StrCat("unknown strategy '", options.strategy, "' (known:", known, ")"));
+    }
+    absl::StatusOr<std::string> assigned =
+        options.strategies->AssignSession(recording.header.session_id(), options.strategy);
+    if (!assigned.ok()) {
+      return absl::Status(assigned.status().code(),
+                          absl::StrCat(recording.path, ": ", assigned.status().message()));
+    }
+  } else if (!options.strategy.empty()) {
     if (MakeStrategy(options.strategy) == nullptr) {
       std::string known;
       for (const std::string& name : StrategyNames()) absl::StrAppend(&known, " ", name);

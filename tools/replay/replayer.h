@@ -16,20 +16,29 @@
 #define SS2D_TOOLS_REPLAY_REPLAYER_H_
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "service/serving/decision_trace.h"
 #include "service/serving/recording_reader.h"
+#include "service/strategy/strategy_store.h"
 #include "service/world/perception/perception_world_model.h"
 
 namespace ss2d::replay {
 
 struct ReplayOptions {
-  // A strategy by name (MakeStrategy) instead of the recorded one; "" =
-  // the one the session had (its Hello's).
+  // A strategy by name instead of the recorded one; "" = the one the
+  // session had (its Hello's). Looked up in `strategies` when that is set,
+  // else among the compiled-in ones (MakeStrategy).
   std::string strategy;
+  // The brain's strategy catalog with strategy files loaded into it (as
+  // ss2d-brain --strategy_dir), so a recorded match can be replayed
+  // against a strategy file: the session resolves its strategy here as it
+  // would in the brain (the recorded Hello's name, or `strategy` assigned
+  // to the session). null = the compiled-in catalog.
+  std::shared_ptr<StrategyStore> strategies;
   // When not empty, an existing directory: every replayed session writes its
   // world-model trace there (as ss2d-brain --world_trace), so a perception
   // change can be scored offline against the recorded match's .rcg with
