@@ -32,6 +32,13 @@ One line per argument, summed over its finished matches (incomplete.rcg is skipp
                  then how the ball came into the corner: a pass (the kick
                  before was a teammate's), a dribble (the kicker's own) or
                  the possession's first kick
+  support        per match and side, the play_on steps in which one player
+                 alone kicked with the ball in the third he attacks (x > 17.5
+                 toward that goal), and per such kick his teammates (not the
+                 goalie) within 15 m of him, those with no opponent within
+                 3 m ("free"), and his teammates / their players in the
+                 penalty area he attacks (session 24: 0.27 of ours within
+                 15 m, helios-base 1.18)
   final 30 m     play_on cycles a match with the ball within 30 m of the goal
                  attacked by the side that kicked it last, 15-30 m / within 15 m
                  of the goal line, wide / in front (|y| < 20.16, the penalty
@@ -111,6 +118,29 @@ def load_intents(match_dir):
                 if intent.startswith('on_ball'):
                     intents[(j['cycle'], j['unum'])] = intent
     return intents
+
+
+def support_at_kick(kicker, pos, s):
+    """The kicker's support when he kicks in the third he attacks."""
+    side = kicker[0]
+    sign = 1.0 if side == 'l' else -1.0
+    kx, ky = pos[kicker]
+    if kx * sign <= THIRD:
+        return
+    s['sup_kicks_' + side] += 1
+    for key, (x, y) in pos.items():
+        in_box = x * sign > GOAL_X - 16.5 and abs(y) < BOX_HALF_WIDTH
+        if key[0] != side:
+            s['sup_their_box_' + side] += in_box
+            continue
+        if key == kicker or key[1] == 1:
+            continue
+        s['sup_box_' + side] += in_box
+        if math.dist((x, y), (kx, ky)) > 15.0:
+            continue
+        s['sup_near_' + side] += 1
+        nearest = min((math.dist((x, y), q) for k, q in pos.items() if k[0] != side), default=99.0)
+        s['sup_free_' + side] += nearest > 3.0
 
 
 def match_stats(rcg, intents, s):
@@ -202,6 +232,9 @@ def match_stats(rcg, intents, s):
                     duel = third
             elif play_on and duel is not None and kick_sides:
                 s['duel_%s_%s' % (duel, 'ours' if 'l' in kick_sides else 'theirs')] += 1
+            kickers = [key for key, kicked, _, _ in rows if kicked]
+            if play_on and len(kickers) == 1:
+                support_at_kick(kickers[0], pos, s)
             for key, kicked, acted, tackled in rows:
                 if not play_on or duel_now:
                     continue
@@ -319,6 +352,16 @@ def run(arg):
                                       for k in ('pass', 'dribble', 'start')) +
           ', them ' + ' / '.join('%.1f (%d)' % (s['corner_%s_r' % k] / n, s['corner_goal_%s_r' % k])
                                  for k in ('pass', 'dribble', 'start')))
+    print('  support at kicks in the attacked third (x > 17.5), kicks/match, then per kick the '
+          "kicker's teammates within 15 m (free: no opponent within 3 m), teammates / opponents in "
+          'the penalty area attacked: ' + ', '.join(
+              '%s %.0f, %.2f (%.2f), %.2f / %.2f' % (
+                  name, s['sup_kicks_' + side] / n,
+                  s['sup_near_' + side] / max(s['sup_kicks_' + side], 1),
+                  s['sup_free_' + side] / max(s['sup_kicks_' + side], 1),
+                  s['sup_box_' + side] / max(s['sup_kicks_' + side], 1),
+                  s['sup_their_box_' + side] / max(s['sup_kicks_' + side], 1))
+              for name, side in (('us', 'l'), ('them', 'r'))))
     print('  the ball after our / their kick within 30 m of the goal attacked, cycles/match: '
           '15-30 m wide %.0f / %.0f, in front %.0f / %.0f; within 15 m wide %.0f / %.0f, '
           'in front %.0f / %.0f' % tuple(
