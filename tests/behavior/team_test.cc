@@ -1195,6 +1195,40 @@ TEST_F(PlannerTest, PassShotBonusFindsTheReceiverWithAnOpenShot) {
   }
 }
 
+TEST_F(PlannerTest, GoalieMarginKeepsTheByLinePassOutOfTheGoaliesCatch) {
+  // Our holder at their by-line corner, a forward 5 m in front of the
+  // near post and their goalie on his line at the near post: the pass the
+  // margin allows goes to the forward; with goalie_pass_margin 3 it must
+  // beat the goalie by three cycles more, and that pass is gone. An
+  // opponent on the same spot who is not the goalie gets no head start.
+  auto world = [](bool goalie) {
+    WorldState w = PlayOn(11, {50.0, 20.0}, -90.0, {50.0, 19.4});
+    w.offside_line_x = 51.0;
+    w.teammates.push_back(Player(true, 10, {46.0, 9.0}));
+    w.opponents.push_back(Player(false, 1, {51.2, 5.5}, 180.0));
+    w.opponents.back().goalie = goalie;
+    return w;
+  };
+  RuleBasedPlannerOptions with;
+  with.goalie_pass_margin = 3;
+  const RuleBasedOnBallPlanner careful(with);
+  for (const bool goalie : {true, false}) {
+    SCOPED_TRACE(goalie ? "goalie" : "field player");
+    const WorldState w = world(goalie);
+    DecisionContext ctx(w, models_);
+    const auto plain = planner_.BestPass(ctx, 3);
+    ASSERT_TRUE(plain.has_value());
+    EXPECT_EQ(plain->receiver_unum, 10);
+    const auto kept = careful.BestPass(ctx, 3);
+    if (goalie) {
+      EXPECT_FALSE(kept.has_value() && kept->receiver_unum == 10);
+    } else {
+      ASSERT_TRUE(kept.has_value());
+      EXPECT_EQ(kept->receiver_unum, 10);
+    }
+  }
+}
+
 TEST_F(PlannerTest, PressedInTheirBoxTheBlockedShotComesBeforeTheClear) {
   // Boxed in 12 m from their goal, every lane to the mouth covered: no
   // safe shot, pass or dribble; with pressed_shot_dist 0 the rules clear,

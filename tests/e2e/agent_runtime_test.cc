@@ -147,6 +147,9 @@ TEST(CommandCheckerTest, AcceptsWellFormedCommands) {
   EXPECT_TRUE(e2e::CheckCommands("(move -0.5 0)").ok);
   EXPECT_TRUE(e2e::CheckCommands("(tackle 30 on)(pointto off)(attentionto our 7)").ok);
   EXPECT_TRUE(e2e::CheckCommands("(change_focus 10 -20)(done)").ok);
+  // rcssserver's ear grammar: (ear (on|off TEAM [partial|complete|p|c])).
+  EXPECT_TRUE(e2e::CheckCommands("(ear (off opp))").ok);
+  EXPECT_TRUE(e2e::CheckCommands("(ear (on our partial))").ok);
 }
 
 TEST(CommandCheckerTest, RejectsMalformedCommands) {
@@ -159,6 +162,10 @@ TEST(CommandCheckerTest, RejectsMalformedCommands) {
   EXPECT_FALSE(e2e::CheckCommands("(change_view huge)").ok);
   EXPECT_FALSE(e2e::CheckCommands("(say \"far_too_long_message\")").ok);
   EXPECT_FALSE(e2e::CheckCommands("dash 80").ok);
+  EXPECT_FALSE(e2e::CheckCommands("(ear off opp)").ok);
+  EXPECT_FALSE(e2e::CheckCommands("(ear (off))").ok);
+  EXPECT_FALSE(e2e::CheckCommands("(ear (off opp loud))").ok);
+  EXPECT_FALSE(e2e::CheckCommands("(dash (80))").ok);
   EXPECT_EQ(e2e::CheckCommands("(dash 80)(kick 10 0)").body_commands, 2);
 }
 

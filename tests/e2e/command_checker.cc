@@ -95,7 +95,10 @@ std::string CheckOne(const Command& c) {
     return n == 0 ? "" : "takes no arguments";
   }
   if (c.name == "ear") {
-    if (n < 1 || !OneOf(a[0], {"on", "off"})) return "bad arguments";
+    // rcssserver's grammar: (ear (on|off TEAM [partial|complete|p|c])),
+    // TEAM one of our opp left l right r or a team name.
+    if (n < 2 || n > 3 || !OneOf(a[0], {"on", "off"})) return "bad arguments";
+    if (n == 3 && !OneOf(a[2], {"partial", "complete", "p", "c"})) return "bad ear mode";
     return "";
   }
   if (c.name == "compression") return n == 1 && IsInteger(a[0]) ? "" : "bad arguments";
@@ -136,6 +139,7 @@ CheckedCommands CheckCommands(const std::string& datagram) {
       token.clear();
     };
     bool closed = false;
+    bool inner = false, inner_closed = false;
     while (i < text.size() && !closed) {
       const char ch = text[i];
       if (ch == '"') {
@@ -147,10 +151,19 @@ CheckedCommands CheckCommands(const std::string& datagram) {
       } else if (ch == ' ') {
         flush();
         ++i;
+      } else if (ch == ')' && inner) {
+        flush();
+        ++i;
+        inner = false;
+        inner_closed = true;
       } else if (ch == ')') {
         flush();
         ++i;
         closed = true;
+      } else if (ch == '(' && command.name == "ear" && !inner && command.args.empty()) {
+        // (ear (on|off TEAM [MODE])): the one nested list there is.
+        inner = true;
+        ++i;
       } else if (ch == '(') {
         return fail("nested list");
       } else {
@@ -159,6 +172,7 @@ CheckedCommands CheckCommands(const std::string& datagram) {
       }
     }
     if (!closed) return fail("unterminated command");
+    if (command.name == "ear" && !inner_closed) return fail("(ear ...) without its list");
     if (!have_name) return fail("empty command");
     commands.push_back(std::move(command));
   }

@@ -78,7 +78,7 @@ int RuleBasedOnBallPlanner::OpponentReach(const DecisionContext& ctx, const Vect
 }
 
 int RuleBasedOnBallPlanner::OpponentReachFrom(const DecisionContext& ctx, const Vector2D& from,
-                                              const Vector2D& vel) const {
+                                              const Vector2D& vel, int goalie_head_start) const {
   const WorldState& w = ctx.world();
   const BallKinematics ball{from, vel};
   const double factor = from.x >= options_.attack_staleness_min_x
@@ -89,7 +89,8 @@ int RuleBasedOnBallPlanner::OpponentReachFrom(const DecisionContext& ctx, const 
     InterceptPlayer ip = ctx.AsInterceptPlayer(o);
     const InterceptResult r = ctx.models().intercept().Estimate(ip, ball);
     if (!r.reachable()) continue;
-    const int stale = static_cast<int>(factor * std::min(o.pos_count, 10));
+    const int stale =
+        static_cast<int>(factor * std::min(o.pos_count, 10)) + (o.goalie ? goalie_head_start : 0);
     best = std::min(best, std::max(0, r.cycles - stale));
   }
   return best;
@@ -254,7 +255,7 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPassAtMargin(const Decis
         const InterceptResult tr = ctx.models().intercept().Estimate(receiver, {w.ball.pos, vel});
         if (!tr.reachable()) continue;
         const int delay = (one.possible && one.speed >= speed - 1e-6) ? 0 : 1;
-        const int opp = OpponentReach(ctx, vel);
+        const int opp = OpponentReachFrom(ctx, w.ball.pos, vel, options_.goalie_pass_margin);
         const int margin = (opp == kNever ? 100 : opp - delay) - tr.cycles;
         if (margin < need_margin) continue;
         double value = FieldValue(tr.ball_pos, sp) + 0.3 * std::min(margin, 5);

@@ -203,6 +203,13 @@ struct RuleBasedPlannerOptions {
   // reached a teammate with a shot).
   double pass_shot_bonus = 0.0;
   double pass_shot_lead_share = 0.5;
+  // Passes must beat their goalie (an opponent seen as the goalie; his
+  // catch area counts in his penalty area) by this many cycles more than
+  // the margin above: at their by-line our holder passed to the near post
+  // where their goalie stood, seen that cycle (session 24, 20 matches of
+  // the default: 22 of our passes from x > 36 were his catch, the holder at
+  // (51, +-20), the goalie at (51.2, +-6.5), at margin 0). 0 = off.
+  int goalie_pass_margin = 0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
@@ -246,9 +253,9 @@ class RuleBasedOnBallPlanner : public OnBallPlanner {
   // teammate (InterceptResult::kNever when not reachable).
   int OpponentReach(const DecisionContext& ctx, const Vector2D& vel) const;
   // The same for a ball kicked with `vel` from `from` (the staleness share
-  // by from.x).
-  int OpponentReachFrom(const DecisionContext& ctx, const Vector2D& from,
-                        const Vector2D& vel) const;
+  // by from.x); their goalie counts `goalie_head_start` cycles sooner.
+  int OpponentReachFrom(const DecisionContext& ctx, const Vector2D& from, const Vector2D& vel,
+                        int goalie_head_start = 0) const;
   // The i-th of shoot_points points across their goal mouth, shoot_post_inset
   // inside the posts.
   Vector2D ShootPoint(const ServerParam& sp, int i) const;

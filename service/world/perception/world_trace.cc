@@ -35,6 +35,7 @@ void Player(const PlayerState& p, Side our_side, std::string* out) {
   Num(g.y, out);
   out->append(",\"pos_count\":");
   Int(p.pos_count, out);
+  if (p.goalie) out->append(",\"goalie\":true");
   out->push_back('}');
 }
 
