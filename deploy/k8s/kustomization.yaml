@@ -80,6 +80,10 @@ configMapGenerator:
       - strategies/rules_s21.textproto
       - strategies/rules_pass_shot.textproto
       - strategies/rules_front_ahead.textproto
+      - strategies/rules_nearpost.textproto
+      - strategies/rules_goalie2.textproto
+      - strategies/rules_support_near.textproto
+      - strategies/rules_support_high.textproto
       - strategies/rules_front_support.textproto
       - strategies/rules_attack_dribble.textproto
       - strategies/rules_attack_dribble_shot.textproto
