@@ -84,17 +84,14 @@ absl::StatusOr<std::unique_ptr<BrainServer>> BrainServer::Start(ServerOptions op
     StrategyFiles::Options files;
     files.dir = options.strategy_dir;
     files.poll = options.strategy_poll;
+    // A bad file does not stop the brain: its name is simply not loaded.
     absl::StatusOr<std::unique_ptr<StrategyFiles>> opened =
-        StrategyFiles::Open(files, server->strategies_);
+        StrategyFiles::OpenReportingRejects(files, server->strategies_, "ss2d-brain");
     if (!opened.ok()) {
       abandon();
       return opened.status();
     }
     server->strategy_files_ = *std::move(opened);
-    // A bad file does not stop the brain: its name is simply not loaded.
-    for (const StrategyFileError& error : server->strategy_files_->initial_report().errors) {
-      std::fprintf(stderr, "ss2d-brain: strategy file rejected: %s\n", error.ToString().c_str());
-    }
   }
   server->registry_ =
       std::make_unique<SessionRegistry>(std::move(options.registry), std::move(factories));

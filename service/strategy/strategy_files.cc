@@ -41,6 +41,19 @@ std::map<std::string, Seen> ListFiles(const std::string& dir) {
 StrategyFiles::StrategyFiles(Options options, std::shared_ptr<StrategyStore> store)
     : options_(std::move(options)), store_(std::move(store)) {}
 
+absl::StatusOr<std::unique_ptr<StrategyFiles>> StrategyFiles::OpenReportingRejects(
+    Options options, std::shared_ptr<StrategyStore> store, const std::string& program) {
+  absl::StatusOr<std::unique_ptr<StrategyFiles>> opened =
+      Open(std::move(options), std::move(store));
+  if (opened.ok()) {
+    for (const StrategyFileError& error : (*opened)->initial_report().errors) {
+      std::fprintf(stderr, "%s: strategy file rejected: %s\n", program.c_str(),
+                   error.ToString().c_str());
+    }
+  }
+  return opened;
+}
+
 absl::StatusOr<std::unique_ptr<StrategyFiles>> StrategyFiles::Open(
     Options options, std::shared_ptr<StrategyStore> store) {
   std::error_code ec;

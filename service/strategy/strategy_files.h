@@ -59,6 +59,10 @@ class StrategyFiles {
   // the watcher when options.poll > 0.
   static absl::StatusOr<std::unique_ptr<StrategyFiles>> Open(Options options,
                                                              std::shared_ptr<StrategyStore> store);
+  // Open(), then one line on stderr per rejected file: "<program>: strategy
+  // file rejected: FILE:LINE:COL ..." (a bad file does not stop the caller).
+  static absl::StatusOr<std::unique_ptr<StrategyFiles>> OpenReportingRejects(
+      Options options, std::shared_ptr<StrategyStore> store, const std::string& program);
   ~StrategyFiles();
 
   StrategyFiles(const StrategyFiles&) = delete;

@@ -20,8 +20,8 @@
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
 #include "absl/strings/str_cat.h"
-#include "service/behavior/strategy_factory.h"
 #include "service/serving/decision_trace.h"
+#include "service/serving/model_factory.h"
 #include "service/serving/recording_reader.h"
 #include "service/serving/session_recorder.h"
 #include "service/strategy/strategy_files.h"
@@ -152,23 +152,19 @@ int main(int argc, char** argv) {
   options.strategy = absl::GetFlag(FLAGS_strategy);
   std::unique_ptr<ss2d::StrategyFiles> strategy_files;
   if (const std::string dir = absl::GetFlag(FLAGS_strategy_dir); !dir.empty()) {
-    ss2d::StrategyStore::Options store;
-    store.default_name = ss2d::kDefaultStrategyName;
-    options.strategies = std::make_shared<ss2d::StrategyStore>(std::move(store));
+    // The brain's catalog (compiled-in, default name), the files on top.
+    options.strategies = ss2d::serving::DefaultSessionFactories().strategies;
     ss2d::StrategyFiles::Options watch;
     watch.dir = dir;
     watch.poll = absl::ZeroDuration();  // read once
     absl::StatusOr<std::unique_ptr<ss2d::StrategyFiles>> opened =
-        ss2d::StrategyFiles::Open(watch, options.strategies);
+        ss2d::StrategyFiles::OpenReportingRejects(watch, options.strategies, "ss2d-replay");
     if (!opened.ok()) {
       std::fprintf(stderr, "ss2d-replay: --strategy_dir %s: %s\n", dir.c_str(),
                    std::string(opened.status().message()).c_str());
       return 2;
     }
     strategy_files = *std::move(opened);
-    for (const ss2d::StrategyFileError& error : strategy_files->initial_report().errors) {
-      std::fprintf(stderr, "ss2d-replay: strategy file rejected: %s\n", error.ToString().c_str());
-    }
   }
   options.world_trace_dir = absl::GetFlag(FLAGS_world_trace);
   options.perception.players.sustain_vel_cycles = absl::GetFlag(FLAGS_player_sustain_vel_cycles);
