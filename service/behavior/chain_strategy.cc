@@ -160,6 +160,7 @@ BodyCmd ChainStrategy::GoTo(const DecisionContext& ctx, const Vector2D& target, 
   go.max_power = stamina_.LimitDashPower(self, ctx.type(), ctx.sp(), 100.0, urgency);
   go.wide_omni_dash_dist = config_.position_omni_dash_dist;
   go.wide_omni_min_rate = config_.position_omni_min_rate;
+  search_stats_.target = target;
   if (auto cmd = GoToPoint(ctx.body(), self, target, go)) return *cmd;
   return TurnTo(ctx.body(), self, ctx.ball().pos);
 }
@@ -170,7 +171,10 @@ std::optional<Vector2D> ChainStrategy::MarkSpot(const DecisionContext& ctx, Team
   const size_t unum = static_cast<size_t>(w.self.unum);
   const auto assign = [&] {
     TeamHomes homes{};
-    for (int u = 1; u <= 11; ++u) homes[static_cast<size_t>(u)] = formation_.Home(u, w, phase, sp);
+    const Vector2D ball = FormationBall(ctx);
+    for (int u = 1; u <= 11; ++u) {
+      homes[static_cast<size_t>(u)] = formation_.Home(u, w, ball, phase, sp);
+    }
     return assigner_.Assign(w, homes, ChaserUnum(ctx), sp);
   };
   if (config_.shared_marking && team_ != nullptr) {
@@ -185,11 +189,23 @@ std::optional<Vector2D> ChainStrategy::MarkSpot(const DecisionContext& ctx, Team
   return std::nullopt;
 }
 
+Vector2D ChainStrategy::FormationBall(const DecisionContext& ctx) const {
+  const WorldState& w = ctx.world();
+  if (config_.formation_reach_max_step <= 0) return w.ball.pos;
+  if (!w.play_mode.IsPlayOn() && w.play_mode.mode != GameMode::kGoalKick) return w.ball.pos;
+  const InterceptTable& it = ctx.intercept();
+  const int step = std::min({it.self_cycles(), it.teammate_cycles(), it.opponent_cycles(),
+                             config_.formation_reach_max_step});
+  return ctx.models().ball().FuturePos(w.ball.pos, w.ball.vel, step);
+}
+
 BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
   const WorldState& w = ctx.world();
   const ServerParam& sp = ctx.sp();
   const int unum = w.self.unum;
-  const Vector2D home = formation_.Home(unum, w, phase, sp);
+  const Vector2D formation_ball = FormationBall(ctx);
+  const double back_line = formation_.BackLineX(formation_ball, phase);
+  const Vector2D home = formation_.Home(unum, w, formation_ball, phase, sp);
   Vector2D target = home;
   double thr = config_.position_dist_thr;
   RunUrgency urgency = RunUrgency::kNormal;
@@ -222,8 +238,8 @@ BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
         target = *spot;
         thr = 0.5;
         last_mark_spot_ = spot;
-      } else if (const std::optional<Vector2D> guard = channel_.Spot(
-                     w, unum, formation_.BackLineX(w, phase), home, sp, ChaserUnum(ctx))) {
+      } else if (const std::optional<Vector2D> guard =
+                     channel_.Spot(w, unum, back_line, home, sp, ChaserUnum(ctx))) {
         search_stats_.intent = "mark_channel";
         target = *guard;
         thr = 0.5;
@@ -233,8 +249,7 @@ BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
     }
   } else if (config_.marking.channel_at_kick_ins && w.play_mode.mode == GameMode::kKickIn &&
              w.play_mode.side == ModeSide::kTheirs) {
-    if (const std::optional<Vector2D> guard =
-            channel_.Spot(w, unum, formation_.BackLineX(w, phase), home, sp)) {
+    if (const std::optional<Vector2D> guard = channel_.Spot(w, unum, back_line, home, sp)) {
       search_stats_.intent = "mark_channel";
       target = DynamicFormation::OutsideCircle(*guard, w.ball.pos,
                                                formation_.options().set_play_clear_dist);

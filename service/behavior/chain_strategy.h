@@ -69,6 +69,9 @@ class ChainStrategy : public Strategy {
   BodyCmd OnBall(const DecisionContext& ctx, const DecisionBudget& budget, bool set_play,
                  std::optional<KickReport>* kick, std::vector<LookTarget>* look);
   BodyCmd Position(const DecisionContext& ctx, TeamPhase phase);
+  // The ball the formation is placed for (config_.formation_reach_max_step):
+  // where the first player will control it, or the ball now.
+  Vector2D FormationBall(const DecisionContext& ctx) const;
   // Whether this player marks now, and where: its own assignment, or with
   // shared_marking the team's one for this cycle.
   std::optional<Vector2D> MarkSpot(const DecisionContext& ctx, TeamPhase phase);

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "service/action/player_commands.h"
@@ -43,6 +44,10 @@ struct DecisionStats {
   int self_cycles = -1;
   int teammate_cycles = -1;
   int opponent_cycles = -1;
+  // The point a go-to command of this decision heads for (a formation
+  // home, a support or mark spot, a block), for the decision trace; unset
+  // when the body command is not a run to a point.
+  std::optional<Vector2D> target;
 };
 
 class Strategy {

@@ -146,6 +146,15 @@ struct StrategyConfig {
   // the goals of session 19 two of ours followed their winger along our
   // by-line while his pass went inside. Large: everywhere below press_x.
   double press_max_abs_y = 1000.0;
+  // In play on (and at goal kicks), the formation homes, the back line and
+  // the marking homes are taken from the ball where the first player of
+  // either side (self included) will control it -- the ball's inertia
+  // point at that step, at most this many cycles ahead -- instead of where
+  // it is now, as helios-base's Strategy::updatePosition does (its step is
+  // uncapped). On a long pass the team then moves toward the receiver
+  // while the ball travels (session 24: our supporters ran 4-9 m behind
+  // their homes in their third). 0: off, the ball now.
+  int formation_reach_max_step = 0;
 };
 
 }  // namespace ss2d

@@ -47,11 +47,14 @@ std::string BodyText(const BodyCmd& body) {
 
 // The world trace's "decision" member (WorldTraceWriter::Write).
 std::string DecisionTraceJson(const PlayerCommands& commands, const DecisionStats& stats) {
+  std::string target;
+  if (stats.target)
+    target = absl::StrFormat(",\"target\":[%.2f,%.2f]", stats.target->x, stats.target->y);
   return absl::StrFormat(
       "{\"intent\":\"%s\",\"body\":\"%s\",\"self_cycles\":%d,\"teammate_cycles\":%d,"
-      "\"opponent_cycles\":%d,\"nodes\":%d}",
+      "\"opponent_cycles\":%d,\"nodes\":%d%s}",
       stats.intent != nullptr ? stats.intent : "", BodyText(commands.body), stats.self_cycles,
-      stats.teammate_cycles, stats.opponent_cycles, stats.nodes_expanded);
+      stats.teammate_cycles, stats.opponent_cycles, stats.nodes_expanded, target);
 }
 
 }  // namespace

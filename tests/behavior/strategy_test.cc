@@ -303,6 +303,40 @@ TEST(ChainStrategyTest, RunsToTheCutbackSpotWhileOurBallIsWideAtTheirByLine) {
   EXPECT_EQ(off_intent, "position");
 }
 
+TEST(ChainStrategyTest, FormationFollowsTheBallToWhereItIsControlled) {
+  // Our pass along y = 10 from (-10, 10) at 2.5 m/cycle reaches midfielder 8
+  // near (8, 10) in about 9 cycles. Forward 11 (at (0, -20), not the
+  // receiver) runs to his home; with team.formation_reach_max_step the home
+  // is placed for the ball at the receiver (front_x_share 0.55 of 18 m:
+  // about 10 m further up), without it for the ball at (-10, 10). The
+  // decision trace says where the run goes (DecisionStats::target).
+  const MatchParams mp = DefaultParams();
+  auto target = [&](int max_step, Vector2D ball_vel) {
+    StrategyConfig config;
+    config.formation_reach_max_step = max_step;
+    auto strategy = MakeStrategy("rules", config);
+    WorldState w = PlayOn(11, {0.0, -20.0}, 0.0, {-10.0, 10.0}, ball_vel);
+    w.offside_line_x = 30.0;
+    w.teammates.push_back(Player(true, 8, {10.0, 10.5}, 180.0));
+    w.opponents.push_back(Player(false, 1, {51.0, 0.0}, 180.0));
+    DecisionStats stats;
+    strategy->Decide(w, mp, {}, &stats);
+    EXPECT_STREQ(stats.intent, "position");
+    EXPECT_TRUE(stats.target.has_value());
+    return stats.target.value_or(Vector2D(-1000.0, -1000.0));
+  };
+  const Vector2D pass(2.5, 0.0);
+  const Vector2D now = target(0, pass);
+  const Vector2D at_reach = target(1000, pass);
+  EXPECT_GT(at_reach.x - now.x, 7.0);
+  EXPECT_LT(at_reach.x - now.x, 13.0);
+  // A capped look-ahead moves it less; a ball at rest not at all.
+  const Vector2D capped = target(3, pass);
+  EXPECT_GT(capped.x, now.x + 1.0);
+  EXPECT_LT(capped.x, at_reach.x - 1.0);
+  EXPECT_LT(target(1000, Vector2D()).Dist(target(0, Vector2D())), 1e-9);
+}
+
 TEST(ChainStrategyTest, SideBackGuardsTheWingerInHisChannel) {
   // Their midfielder has the ball at (-15, 18); their winger waits in our
   // side back 5's channel at (-29, 27), level with our back line. With

@@ -78,9 +78,8 @@ Vector2D DynamicFormation::OutsideCircle(const Vector2D& p, const Vector2D& cent
   return center + dir.WithLength(r);
 }
 
-double DynamicFormation::BackLineX(const WorldState& w, TeamPhase phase) const {
+double DynamicFormation::BackLineX(const Vector2D& ball, TeamPhase phase) const {
   const DynamicFormationOptions& o = options_;
-  const Vector2D ball = w.ball.pos;
   // One line, goal-side of the ball.
   double line = o.back_line_base_x + ball.x * o.back_x_share +
                 (phase == TeamPhase::kAttack ? o.attack_shift : 0.0) -
@@ -91,13 +90,12 @@ double DynamicFormation::BackLineX(const WorldState& w, TeamPhase phase) const {
   return std::clamp(line, o.min_back_line_x, o.max_back_line_x);
 }
 
-Vector2D DynamicFormation::Home(int unum, const WorldState& w, TeamPhase phase,
-                                const ServerParam& sp) const {
+Vector2D DynamicFormation::Home(int unum, const WorldState& w, const Vector2D& ball,
+                                TeamPhase phase, const ServerParam& sp) const {
   const DynamicFormationOptions& o = options_;
   const double half_l = sp.pitch_length * 0.5;
   const double half_w = sp.pitch_width * 0.5;
   const Role role = RoleOf(unum);
-  const Vector2D ball = w.ball.pos;
   const Vector2D base = Base(unum);
   if (role == Role::kGoalie) return {-half_l + 2.5, 0.0};
 
@@ -117,12 +115,12 @@ Vector2D DynamicFormation::Home(int unum, const WorldState& w, TeamPhase phase,
   if (phase == TeamPhase::kDefend) x -= o.defend_shift;
 
   if (IsBack(role)) {
-    x = BackLineX(w, phase) + (role == Role::kSideBack ? 1.0 : 0.0);
+    x = BackLineX(ball, phase) + (role == Role::kSideBack ? 1.0 : 0.0);
   } else if (role == Role::kDefensiveMid || role == Role::kMidfielder) {
     // In front of the back line (a screen), also when the ball is deeper:
     // the edge of the box is where the cut-backs are shot from.
     const double gap = role == Role::kDefensiveMid ? o.holding_mid_gap : o.mid_gap;
-    if (gap > 0.0) x = std::max(x, BackLineX(w, phase) + gap);
+    if (gap > 0.0) x = std::max(x, BackLineX(ball, phase) + gap);
   }
   if (phase == TeamPhase::kAttack && ball.x >= o.attack_support_min_ball_x) {
     if (role == Role::kWing || role == Role::kForward) {
@@ -145,7 +143,7 @@ Vector2D DynamicFormation::Home(int unum, const WorldState& w, TeamPhase phase,
   Vector2D p(x, y);
   if (m.IsTheirSetPlay() || m.mode == GameMode::kKickOff) {
     if (m.mode == GameMode::kKickOff) p.x = std::min(p.x, -o.kickoff_half_margin);
-    if (m.IsTheirSetPlay()) p = OutsideCircle(p, ball, o.set_play_clear_dist);
+    if (m.IsTheirSetPlay()) p = OutsideCircle(p, w.ball.pos, o.set_play_clear_dist);
   }
   return p;
 }

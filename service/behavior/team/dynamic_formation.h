@@ -144,11 +144,21 @@ class DynamicFormation {
   static Vector2D Base(int unum);
 
   // Home position of `unum` for the world's ball and play mode.
-  Vector2D Home(int unum, const WorldState& w, TeamPhase phase, const ServerParam& sp) const;
+  Vector2D Home(int unum, const WorldState& w, TeamPhase phase, const ServerParam& sp) const {
+    return Home(unum, w, w.ball.pos, phase, sp);
+  }
+  // The same with the shape taken from `ball` instead of the world's ball
+  // (a strategy may place the team for where the ball will be controlled);
+  // the set-play distance is still kept from the world's ball.
+  Vector2D Home(int unum, const WorldState& w, const Vector2D& ball, TeamPhase phase,
+                const ServerParam& sp) const;
 
   // The back four's line x (before the side backs' +1 m) for the world's
-  // ball and `phase`.
-  double BackLineX(const WorldState& w, TeamPhase phase) const;
+  // ball (or `ball`) and `phase`.
+  double BackLineX(const WorldState& w, TeamPhase phase) const {
+    return BackLineX(w.ball.pos, phase);
+  }
+  double BackLineX(const Vector2D& ball, TeamPhase phase) const;
 
   // The `move` target before a kick-off; `our_kickoff` puts the kick-off
   // taker (kKickOffTaker) at the ball and a receiver near it.
