@@ -110,7 +110,11 @@ bool ChainStrategy::ShouldIntercept(const DecisionContext& ctx) const {
   const WorldState& w = ctx.world();
   const InterceptResult& me = ctx.intercept().self();
   if (!me.reachable()) return false;
-  if (ChaserUnum(ctx) == w.self.unum) return true;
+  // Not far behind their fastest (config_.chase_their_lead): below it
+  // only the press in our third (press_x) still sends us.
+  const bool in_time = me.cycles <= config_.chase_always_cycles ||
+                       me.cycles < ctx.TheirCycles() + config_.chase_their_lead;
+  if (in_time && ChaserUnum(ctx) == w.self.unum) return true;
   // Near the ball: go whoever else is faster (unless one of us has it).
   if (config_.chase_near_cycles > 0 && me.cycles <= config_.chase_near_cycles &&
       ctx.intercept().teammate_cycles() > 0) {
@@ -131,7 +135,7 @@ bool ChainStrategy::ShouldIntercept(const DecisionContext& ctx) const {
       others = std::min(others, ctx.TeammateCycles(i, config_.teammate_staleness_factor));
     }
   }
-  if (others > 0 && me.cycles <= others + config_.chase_tolerance &&
+  if (in_time && others > 0 && me.cycles <= others + config_.chase_tolerance &&
       (ctx.TheirCycles() <= others || w.ball.pos.x < 0.0)) {
     return true;
   }

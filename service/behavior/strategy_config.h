@@ -155,6 +155,18 @@ struct StrategyConfig {
   // while the ball travels (session 24: our supporters ran 4-9 m behind
   // their homes in their third). 0: off, the ball now.
   int formation_reach_max_step = 0;
+  // The fastest of us chases (intercepts) the ball only while self
+  // reaches it less than chase_their_lead cycles after their fastest
+  // player, or within chase_always_cycles; otherwise it keeps its
+  // formation job (a block, a mark, the home), goal-side of their holder. helios-base's
+  // Bhv_BasicMove: self_min <= 3 or (self_min <= mate_min and self_min <
+  // opp_min + 3). Session 25: in the 13 dribbles of 20-65 cycles from
+  // midfield into our by-line corner of one 10-match run, our nearest
+  // player intercepted in 124 of 148 sampled cycles, started goal-side
+  // of the dribbler and ended 3-11 m behind him. Large: always chase
+  // (before session 25).
+  int chase_their_lead = 1000;
+  int chase_always_cycles = 3;
 };
 
 }  // namespace ss2d

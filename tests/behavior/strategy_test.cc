@@ -198,6 +198,35 @@ TEST(ChainStrategyTest, NearBallChaserGoesTooWhenOptionSet) {
   EXPECT_STRNE(stats.intent, "intercept");
 }
 
+TEST(ChainStrategyTest, FastestKeepsItsJobWhenFarBehindTheirHolder) {
+  // Their winger dribbles at (-20, -28) toward our goal, the ball at his
+  // feet; self (side back 4, goal-side at (-30, -24)) is our fastest to
+  // the ball but many cycles behind him. By default self intercepts; with
+  // team.chase_their_lead 3 (helios-base's rule) it keeps its formation
+  // job, and still goes when within chase_always_cycles of the ball.
+  const MatchParams mp = DefaultParams();
+  auto intent = [&](int lead, Vector2D self_pos, DecisionStats* stats) {
+    StrategyConfig config;
+    config.chase_their_lead = lead;
+    auto strategy = MakeStrategy("rules", config);
+    const Vector2D ball(-20.0, -28.0);
+    WorldState w = PlayOn(4, self_pos, 0.0, ball, {-0.6, 0.0});
+    w.opponents.push_back(Player(false, 11, ball + Vector2D(0.4, 0.0), 180.0));
+    w.opponents.push_back(Player(false, 1, {51.0, 0.0}, 180.0));
+    w.teammates.push_back(Player(true, 8, {10.0, 0.0}, 180.0));
+    strategy->Decide(w, mp, {}, stats);
+    return std::string(stats->intent);
+  };
+  DecisionStats stats;
+  EXPECT_EQ(intent(1000, {-30.0, -24.0}, &stats), "intercept");
+  ASSERT_GT(stats.self_cycles, stats.opponent_cycles + 3);
+  ASSERT_GT(stats.self_cycles, 3);
+  EXPECT_NE(intent(3, {-30.0, -24.0}, &stats), "intercept");
+  // Next to the ball: within chase_always_cycles, it goes.
+  EXPECT_EQ(intent(3, {-21.5, -27.0}, &stats), "intercept");
+  ASSERT_LE(stats.self_cycles, 3);
+}
+
 TEST(ChainStrategyTest, AttentionToTheHolderIsSentWhenItChanges) {
   // Teammate 8 has the ball; self (7) listens to him, once.
   const MatchParams mp = DefaultParams();

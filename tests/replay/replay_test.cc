@@ -113,12 +113,17 @@ TEST(SessionRecorderTest, RoundTripKeepsEveryEntryInOrder) {
   EXPECT_EQ(recording->entries[2].hello().strategy(), "chain");
   EXPECT_EQ(recording->decision_count(), 5u);
   int cycle = 0;
+  int64_t first_arrival_us = -1;
   for (const pb::RecordEntry& entry : recording->entries) {
     if (!entry.has_decision()) continue;
     EXPECT_TRUE(MessageDifferencer::Equals(entry.decision().request(), Request(cycle)));
     EXPECT_TRUE(MessageDifferencer::Equals(entry.decision().decision(), DecisionFor(cycle)));
     EXPECT_EQ(entry.decision().strategy(), "rules");
-    EXPECT_NEAR(static_cast<double>(entry.arrival_us()), 100'000.0 * cycle, 5'000.0);
+    // Arrivals are kept on the recorder's clock: 100 ms apart as given
+    // (the first one after the recorder opened, however long that took).
+    if (first_arrival_us < 0) first_arrival_us = entry.arrival_us();
+    EXPECT_GE(first_arrival_us, 0);
+    EXPECT_NEAR(static_cast<double>(entry.arrival_us() - first_arrival_us), 100'000.0 * cycle, 1.0);
     ++cycle;
   }
 }
