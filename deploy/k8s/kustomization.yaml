@@ -82,6 +82,9 @@ configMapGenerator:
       - strategies/rules_front_ahead.textproto
       - strategies/rules_nearpost.textproto
       - strategies/rules_goalie2.textproto
+      - strategies/rules_reach.textproto
+      - strategies/rules_guard_point.textproto
+      - strategies/rules_chase_lead.textproto
       - strategies/rules_support_near.textproto
       - strategies/rules_support_high.textproto
       - strategies/rules_front_support.textproto
