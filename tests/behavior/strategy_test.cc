@@ -317,6 +317,8 @@ TEST(ChainStrategyTest, RunsToTheCutbackSpotWhileOurBallIsWideAtTheirByLine) {
   auto run = [&](double min_ball_x, std::string* intent) {
     StrategyConfig config;
     config.support.cutback_min_ball_x = min_ball_x;
+    config.support.cutback_back_dist = 10.0;  // the cut-back spot of session 20
+    config.support.cutback_y_share = 0.3;
     auto strategy = MakeStrategy("rules", config);
     WorldState w = PlayOn(8, {28.0, 12.0}, 0.0, ball);
     w.offside_line_x = 48.0;
@@ -324,7 +326,7 @@ TEST(ChainStrategyTest, RunsToTheCutbackSpotWhileOurBallIsWideAtTheirByLine) {
     w.opponents.push_back(Player(false, 1, {51.0, 0.0}, 180.0));
     return RunWithTheBallHeld(strategy.get(), mp, w, ball, 15, intent);
   };
-  const Vector2D spot(35.0, 24.0 * SupportOptions().cutback_y_share);
+  const Vector2D spot(35.0, 24.0 * 0.3);
   std::string on_intent, off_intent;
   EXPECT_LT(run(30.0, &on_intent).Dist(spot), 1.0);
   EXPECT_EQ(on_intent, "support_cutback");

@@ -668,6 +668,8 @@ TEST(CutbackSupportTest, SendsTheNearestMidfieldersToTheSpotsBehindAWideBall) {
   SkillModels models(mp);
   SupportOptions o;
   o.cutback_min_ball_x = 30.0;
+  o.cutback_back_dist = 10.0;  // the cut-back spot of session 20
+  o.cutback_y_share = 0.3;
   const CutbackSupport cutback(o);
   const Vector2D ball(45.0, 24.0);
   const std::vector<std::pair<int, Vector2D>> team = {
@@ -699,11 +701,19 @@ TEST(CutbackSupportTest, SendsTheNearestMidfieldersToTheSpotsBehindAWideBall) {
   // Onside: the far spot comes back to the offside line less the margin.
   ASSERT_TRUE(target(10, 38.0).has_value());
   EXPECT_NEAR(target(10, 38.0)->x, 38.0 - o.offside_margin, 1e-9);
-  // Not with the ball central, short of min_ball_x, or with the defaults.
+  // Not with the ball central, short of min_ball_x, or with min_ball_x
+  // beyond the pitch (off).
   const WorldState w = world_of(8, 48.0);
   EXPECT_TRUE(cutback.Spots(w, mp.server, {45.0, 8.0}).empty());
   EXPECT_TRUE(cutback.Spots(w, mp.server, {25.0, 24.0}).empty());
-  EXPECT_TRUE(CutbackSupport().Spots(w, mp.server, ball).empty());
+  SupportOptions off;
+  off.cutback_min_ball_x = 1000.0;
+  EXPECT_TRUE(CutbackSupport(off).Spots(w, mp.server, ball).empty());
+  // The defaults (since session 25): the near post, ball x - 3 and 0.45
+  // of ball y, first.
+  const std::vector<Vector2D> spots = CutbackSupport().Spots(w, mp.server, ball);
+  ASSERT_FALSE(spots.empty());
+  EXPECT_LT(spots.front().Dist(Vector2D(42.0, 24.0 * 0.45)), 1e-9);
 }
 
 class PlannerTest : public ::testing::Test {

@@ -48,12 +48,16 @@ struct SupportOptions {
   // match nearer the middle) the holder had 0.07 teammates within 15 m;
   // from x 30 (rules_cutback, 10 matches) 1.7 of ours stood in their box
   // then, the holder passed 9.5 times a match from the corner, shot 0.4
-  // times a match and conceded 2.40 (the default 2.30 over 60). Beyond the
-  // pitch = off.
-  double cutback_min_ball_x = 1000.0;
+  // times a match and conceded 2.40 (the default 2.30 over 60). Sessions
+  // 24-25 (rules_nearpost): the first spot at the near post (ball x - 3,
+  // 0.45 ball y), where the centre forward had scored most of our goals
+  // from the winger's pass; over 70 matches beside 70 of the default it
+  // nearly tripled our goals and is the default since session 25
+  // (docs/TEAM.md; rules_s24 is the old default). Beyond the pitch = off.
+  double cutback_min_ball_x = 30.0;
   double cutback_min_ball_abs_y = 12.0;
-  double cutback_back_dist = 10.0;
-  double cutback_y_share = 0.3;
+  double cutback_back_dist = 3.0;
+  double cutback_y_share = 0.45;
   int cutback_supporters = 2;
   double cutback_far_x = 41.5;
   double cutback_far_abs_y = 4.0;
