@@ -158,13 +158,15 @@ struct StrategyConfig {
   // The fastest of us chases (intercepts) the ball only while self
   // reaches it less than chase_their_lead cycles after their fastest
   // player, or within chase_always_cycles; otherwise it keeps its
-  // formation job (a block, a mark, the home), goal-side of their holder. helios-base's
+  // formation job (a block, a mark, the home). helios-base's
   // Bhv_BasicMove: self_min <= 3 or (self_min <= mate_min and self_min <
   // opp_min + 3). Session 25: in the 13 dribbles of 20-65 cycles from
   // midfield into our by-line corner of one 10-match run, our nearest
   // player intercepted in 124 of 148 sampled cycles, started goal-side
-  // of the dribbler and ended 3-11 m behind him. Large: always chase
-  // (before session 25).
+  // of the dribbler and ended 3-11 m behind him; at 3
+  // (rules_chase_lead) such dribbles tripled and 10 matches conceded 37:
+  // the chaser slows the winger even when beaten. Large: always chase
+  // (the default).
   int chase_their_lead = 1000;
   int chase_always_cycles = 3;
 };
