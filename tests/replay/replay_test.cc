@@ -119,10 +119,12 @@ TEST(SessionRecorderTest, RoundTripKeepsEveryEntryInOrder) {
     EXPECT_TRUE(MessageDifferencer::Equals(entry.decision().request(), Request(cycle)));
     EXPECT_TRUE(MessageDifferencer::Equals(entry.decision().decision(), DecisionFor(cycle)));
     EXPECT_EQ(entry.decision().strategy(), "rules");
-    // Arrivals are kept on the recorder's clock: 100 ms apart as given
-    // (the first one after the recorder opened, however long that took).
+    // Arrivals are kept on the recorder's clock, from its start: the first
+    // one just after the recorder opened (however long that took under
+    // load, well within a second), then 100 ms apart as given.
     if (first_arrival_us < 0) first_arrival_us = entry.arrival_us();
     EXPECT_GE(first_arrival_us, 0);
+    EXPECT_LT(first_arrival_us, 1'000'000);
     EXPECT_NEAR(static_cast<double>(entry.arrival_us() - first_arrival_us), 100'000.0 * cycle, 1.0);
     ++cycle;
   }
