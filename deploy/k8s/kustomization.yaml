@@ -85,6 +85,8 @@ configMapGenerator:
       - strategies/rules_reach.textproto
       - strategies/rules_guard_point.textproto
       - strategies/rules_chase_lead.textproto
+      - strategies/rules_chase_path.textproto
+      - strategies/rules_tackle_wide.textproto
       - strategies/rules_s24.textproto
       - strategies/rules_support_near.textproto
       - strategies/rules_support_high.textproto

@@ -338,6 +338,10 @@ BodyCmd ChainStrategy::FieldPlayer(const DecisionContext& ctx, const DecisionBud
       return *tackle;
     }
     if (!CooldownActive(w) && ShouldIntercept(ctx)) {
+      if (const std::optional<Vector2D> path = press_.DribblerPathSpot(ctx)) {
+        search_stats_.intent = "chase_path";
+        return GoTo(ctx, *path, config_.block_dist_thr, RunUrgency::kCritical);
+      }
       search_stats_.intent = "intercept";
       InterceptSkillOptions io;
       io.small_turn_dash_angle = config_.intercept_small_turn_dash_angle;

@@ -316,6 +316,45 @@ TEST_F(SkillsTest, TacklesAtALowerProbabilityNearOurGoal) {
   EXPECT_FALSE(DecideTackle(midfield, o).has_value());
 }
 
+// With danger_max_abs_y the low threshold near our goal holds only
+// centrally: at the touch line a probability between the two thresholds
+// does not tackle (the general one applies).
+TEST_F(SkillsTest, TheLowTackleThresholdStopsAtDangerMaxAbsY) {
+  TackleOptions o;
+  double d = 0.0;
+  for (double x = 0.5; x < 2.5; x += 0.02) {
+    const double p = TackleSuccessProbability(mp_.server, {0.0, 0.0}, 0.0, {x, 0.0});
+    if (p > o.min_probability_danger + 0.02 && p < o.min_probability - 0.02) {
+      d = x;
+      break;
+    }
+  }
+  ASSERT_GT(d, 0.0);
+  auto make = [&](double y) {
+    WorldState w = PlayOn(4, {-42.0, y}, 0.0, {-42.0 + d, y});
+    w.opponents.push_back(Player(false, 9, {-42.0 + d + 0.5, y}, 180.0));
+    return w;
+  };
+  const WorldState wide = make(-28.0);
+  const WorldState central = make(-8.0);
+  DecisionContext wide_ctx(wide, models_);
+  DecisionContext central_ctx(central, models_);
+  ASSERT_FALSE(wide_ctx.kickable());
+  EXPECT_TRUE(DecideTackle(wide_ctx, o).has_value());  // off by default
+  o.danger_max_abs_y = 20.0;
+  EXPECT_FALSE(DecideTackle(wide_ctx, o).has_value());
+  EXPECT_TRUE(DecideTackle(central_ctx, o).has_value());
+  // A sure tackle at the touch line still goes.
+  WorldState sure = wide;
+  sure.ball.pos = Vector2D(-42.0 + 1.2, -28.0);
+  sure.opponents[0].pos = Vector2D(-42.0 + 1.7, -28.0);
+  DecisionContext sure_ctx(sure, models_);
+  ASSERT_FALSE(sure_ctx.kickable());
+  ASSERT_GT(TackleSuccessProbability(mp_.server, sure.self.pos, sure.self.body, sure.ball.pos),
+            o.min_probability);
+  EXPECT_TRUE(DecideTackle(sure_ctx, o).has_value());
+}
+
 TEST_F(SkillsTest, HoldBallKeepsTheBallAwayFromTheOpponent) {
   WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
   w.opponents.push_back(Player(false, 5, {1.6, 0.0}, 180.0));

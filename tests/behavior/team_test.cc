@@ -590,6 +590,58 @@ TEST(PressPolicyTest, WideBlockStandsDownTheLine) {
   EXPECT_LT(wide_press.BlockSpot(ctx_mid).Dist(central_press.BlockSpot(ctx_mid)), 1e-9);
 }
 
+// Their winger carries the ball down our touch line at 0.7 m/cycle; self
+// (the chaser) stands goal-side, infield. With dribbler_speed the chaser
+// runs to a point of his path ahead of him that it reaches first (farther
+// toward our by-line than the intercept of the freely rolling ball);
+// behind him, or off, or close to him, it intercepts.
+TEST(PressPolicyTest, TheChaserMeetsTheDribblerOnHisPath) {
+  const MatchParams mp = DefaultParams();
+  SkillModels models(mp);
+  const Vector2D holder(-25.0, -29.0);
+  WorldState w = PlayOn(4, {-30.0, -22.0}, -90.0, holder + Vector2D(-0.5, 0.0));
+  w.ball.vel = Vector2D(-0.7, 0.0);
+  PlayerState winger = Player(false, 10, holder, 180.0);
+  winger.vel = Vector2D(-0.7, 0.0);
+  winger.vel_count = 0;
+  w.opponents.push_back(winger);
+  DecisionContext ctx(w, models);
+  ASSERT_EQ(ctx.TheirCycles(), 0);
+  EXPECT_FALSE(PressPolicy().DribblerPathSpot(ctx).has_value());  // off by default
+  PressOptions o;
+  o.dribbler_speed = 0.7;
+  const PressPolicy press(o);
+  const std::optional<Vector2D> spot = press.DribblerPathSpot(ctx);
+  ASSERT_TRUE(spot.has_value());
+  EXPECT_NEAR(spot->y, holder.y, 1e-6);  // on his line
+  EXPECT_LT(spot->x, holder.x - 1.0);    // ahead of him
+  // Self reaches it no later than he does.
+  InterceptPlayer me;
+  me.body = ctx.SelfBody();
+  me.type_id = w.self.type_id;
+  const InterceptResult r = models.intercept().Estimate(me, BallKinematics{*spot, Vector2D()});
+  ASSERT_TRUE(r.reachable());
+  EXPECT_LE(r.cycles, static_cast<int>(std::lround((holder.x - spot->x) / 0.7)));
+  // Ahead of the free ball's intercept point.
+  EXPECT_LT(spot->x, ctx.intercept().self().ball_pos.x);
+  // Far behind him: no point of his path is reached first.
+  WorldState behind = w;
+  behind.self.pos = Vector2D(-5.0, -22.0);
+  DecisionContext ctx_behind(behind, models);
+  EXPECT_FALSE(press.DribblerPathSpot(ctx_behind).has_value());
+  // Next to him: intercept (and tackle).
+  WorldState close = w;
+  close.self.pos = holder + Vector2D(-1.0, 1.0);
+  DecisionContext ctx_close(close, models);
+  EXPECT_FALSE(press.DribblerPathSpot(ctx_close).has_value());
+  // A free ball (nobody of theirs controls it): intercept.
+  WorldState free_ball = w;
+  free_ball.opponents[0].pos = holder + Vector2D(6.0, 0.0);
+  DecisionContext ctx_free(free_ball, models);
+  ASSERT_GT(ctx_free.TheirCycles(), 0);
+  EXPECT_FALSE(press.DribblerPathSpot(ctx_free).has_value());
+}
+
 // In the central shooting zone near our box the second fastest blocks the
 // shot lane when shot_zone_abs_y is set; wide of it, or with it off, it
 // does not.

@@ -39,8 +39,9 @@ std::optional<TackleCmd> DecideTackle(const DecisionContext& ctx, const TackleOp
   if (!w.play_mode.IsPlayOn() || ctx.kickable() || w.self.tackle_expires > 0) return std::nullopt;
   const ServerParam& sp = ctx.sp();
   const double p = TackleSuccessProbability(sp, w.self.pos, w.self.body, w.ball.pos);
-  const double need =
-      w.ball.pos.x < options.danger_x ? options.min_probability_danger : options.min_probability;
+  const bool danger =
+      w.ball.pos.x < options.danger_x && std::fabs(w.ball.pos.y) < options.danger_max_abs_y;
+  const double need = danger ? options.min_probability_danger : options.min_probability;
   if (p < need) return std::nullopt;
 
   // Only when they have the ball or get it first.

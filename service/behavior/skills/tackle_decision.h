@@ -41,6 +41,13 @@ struct TackleOptions {
   // tackles in our third went to them in 80-95 % of cases. 0: off.
   double reach_weight = 0.0;
   int reach_cap_cycles = 5;
+  // min_probability_danger holds only while the ball is this central
+  // (|y| below it, metres); wider, below danger_x too, min_probability.
+  // A failed tackle freezes the tackler for 10 cycles: at the touch line
+  // their winger then runs into our by-line corner unopposed (session 25:
+  // 13-23 such dribbles a 10-match run, a quarter of the goals against
+  // within 60 cycles of one). Beyond the pitch = off.
+  double danger_max_abs_y = 1000.0;
 };
 
 std::optional<TackleCmd> DecideTackle(const DecisionContext& ctx,

@@ -1,5 +1,6 @@
 #include "service/behavior/team/press_policy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -38,6 +39,46 @@ Vector2D PressPolicy::BlockSpot(const DecisionContext& ctx) const {
   const Vector2D to_goal = goal - p;
   if (to_goal.Length() <= options_.block_dist) return goal + Vector2D(1.0, 0.0);
   return p + to_goal.WithLength(options_.block_dist);
+}
+
+std::optional<Vector2D> PressPolicy::DribblerPathSpot(const DecisionContext& ctx) const {
+  if (options_.dribbler_speed <= 0.0) return std::nullopt;
+  const WorldState& w = ctx.world();
+  if (!w.play_mode.IsPlayOn() || ctx.TheirCycles() != 0) return std::nullopt;
+  const int f = ctx.intercept().fastest_opponent();
+  if (f < 0 || static_cast<size_t>(f) >= w.opponents.size()) return std::nullopt;
+  const PlayerState& holder = w.opponents[static_cast<size_t>(f)];
+  if (holder.pos.x > options_.dribbler_max_x) return std::nullopt;
+  if (w.self.pos.Dist(holder.pos) <= options_.dribbler_close_dist) return std::nullopt;
+
+  const ServerParam& sp = ctx.sp();
+  const double half_length = sp.pitch_length * 0.5;
+  const double half_width = sp.pitch_width * 0.5;
+  constexpr double kMovingSpeed = 0.2;
+  Vector2D dir = Vector2D(-half_length, 0.0) - holder.pos;
+  if (w.ball.vel.Length() > kMovingSpeed) {
+    dir = w.ball.vel;
+  } else if (holder.vel_count <= 2 && holder.vel.Length() > kMovingSpeed) {
+    dir = holder.vel;
+  }
+  if (dir.Length() < 1e-6) return std::nullopt;
+  const Vector2D step = dir.WithLength(options_.dribbler_speed);
+
+  InterceptPlayer me;
+  me.body = ctx.SelfBody();
+  me.type_id = w.self.type_id;
+  me.ours = true;
+  me.effort = w.self.effort;
+  me.frozen = w.self.tackle_expires;
+  const InterceptEstimator& est = ctx.models().intercept();
+  for (int t = 1; t <= options_.dribbler_max_cycles; ++t) {
+    Vector2D q = holder.pos + step * static_cast<double>(t);
+    q.x = std::clamp(q.x, -half_length, half_length);
+    q.y = std::clamp(q.y, -half_width, half_width);
+    const InterceptResult r = est.Estimate(me, BallKinematics{q, Vector2D()});
+    if (r.reachable() && r.cycles <= t) return q;
+  }
+  return std::nullopt;
 }
 
 }  // namespace ss2d

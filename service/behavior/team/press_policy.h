@@ -14,6 +14,8 @@
 #ifndef SS2D_SERVICE_BEHAVIOR_TEAM_PRESS_POLICY_H_
 #define SS2D_SERVICE_BEHAVIOR_TEAM_PRESS_POLICY_H_
 
+#include <optional>
+
 #include "service/behavior/skills/decision_context.h"
 #include "service/geom/vector2d.h"
 
@@ -54,6 +56,20 @@ struct PressOptions {
   // blocking 1. Beyond the pitch = off.
   double block_wide_min_abs_y = 1000.0;
   double block_wide_y_share = 0.6;
+  // The chaser's run when their player controls the ball below
+  // dribbler_max_x and self is farther than dribbler_close_dist from him:
+  // the first point of his dribble path (from where he is, along the
+  // ball's velocity -- or his own, or toward our goal centre -- at
+  // dribbler_speed m/cycle, within the pitch) that self reaches by the
+  // time he does, looking dribbler_max_cycles ahead; none there: the
+  // intercept. The intercept aims at the ball rolling freely, which
+  // slows while the dribbler carries it on. Session 25: our chaser
+  // started goal-side of helios-base's winger and ended 3-11 m behind
+  // him. 0 = off.
+  double dribbler_speed = 0.0;
+  int dribbler_max_cycles = 20;
+  double dribbler_max_x = 0.0;
+  double dribbler_close_dist = 2.0;
 };
 
 enum class PressRole {
@@ -70,6 +86,9 @@ class PressPolicy {
   PressRole Role(const DecisionContext& ctx) const;
   // Where the blocker stands.
   Vector2D BlockSpot(const DecisionContext& ctx) const;
+  // Where the chaser runs to meet their dribbler on his path
+  // (PressOptions::dribbler_speed); nullopt: intercept the ball.
+  std::optional<Vector2D> DribblerPathSpot(const DecisionContext& ctx) const;
 
  private:
   PressOptions options_;
