@@ -87,6 +87,7 @@ configMapGenerator:
       - strategies/rules_chase_lead.textproto
       - strategies/rules_chase_path.textproto
       - strategies/rules_tackle_wide.textproto
+      - strategies/rules_wing_pass.textproto
       - strategies/rules_s24.textproto
       - strategies/rules_support_near.textproto
       - strategies/rules_support_high.textproto

@@ -1291,6 +1291,44 @@ TEST_F(PlannerTest, GoalieMarginKeepsTheByLinePassOutOfTheGoaliesCatch) {
   }
 }
 
+TEST_F(PlannerTest, WingPassBonusFindsTheWingerWithTheLaneOpen) {
+  // Our holder in midfield; a teammate ahead in the centre and our winger
+  // out wide at the touch line, both free. By field value the central
+  // pass wins (farther up); with wing_pass_bonus the winger, whose lane
+  // down the line is open. An opponent in that lane takes the bonus away,
+  // and so does a winger behind wing_min_x.
+  auto world = [](const Vector2D& winger, bool lane_blocked) {
+    WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+    w.teammates.push_back(Player(true, 10, {12.0, 3.0}));
+    w.teammates.push_back(Player(true, 11, winger));
+    if (lane_blocked) w.opponents.push_back(Player(false, 2, winger + Vector2D(9.0, -2.0), 180.0));
+    w.opponents.push_back(Player(false, 6, {5.0, -6.0}, 180.0));
+    return w;
+  };
+  RuleBasedPlannerOptions o;
+  o.wing_pass_bonus = 20.0;
+  const RuleBasedOnBallPlanner wide(o);
+  const WorldState open = world({4.0, 26.0}, false);
+  DecisionContext ctx(open, models_);
+  const auto plain = planner_.BestPass(ctx, 3);
+  ASSERT_TRUE(plain.has_value());
+  EXPECT_EQ(plain->receiver_unum, 10);
+  const auto bonus = wide.BestPass(ctx, 3);
+  ASSERT_TRUE(bonus.has_value());
+  EXPECT_EQ(bonus->receiver_unum, 11);
+  EXPECT_GE(std::fabs(bonus->target.y), o.wing_min_abs_y);
+  const WorldState blocked = world({4.0, 26.0}, true);
+  DecisionContext ctx_blocked(blocked, models_);
+  const auto b = wide.BestPass(ctx_blocked, 3);
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->receiver_unum, 10);
+  const WorldState deep = world({-25.0, 26.0}, false);
+  DecisionContext ctx_deep(deep, models_);
+  const auto d = wide.BestPass(ctx_deep, 3);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->receiver_unum, 10);
+}
+
 TEST_F(PlannerTest, PressedInTheirBoxTheBlockedShotComesBeforeTheClear) {
   // Boxed in 12 m from their goal, every lane to the mouth covered: no
   // safe shot, pass or dribble; with pressed_shot_dist 0 the rules clear,

@@ -264,6 +264,9 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPassAtMargin(const Decis
                          static_cast<int>(options_.pass_shot_lead_share * tr.cycles) + 1)) {
           value += options_.pass_shot_bonus;
         }
+        if (options_.wing_pass_bonus > 0.0 && OpenWingLane(ctx, tr.ball_pos)) {
+          value += options_.wing_pass_bonus;
+        }
         if (!best || value > best->value) {
           OnBallAction a;
           a.kind = OnBallAction::Kind::kPass;
@@ -278,6 +281,21 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPassAtMargin(const Decis
     }
   }
   return best;
+}
+
+bool RuleBasedOnBallPlanner::OpenWingLane(const DecisionContext& ctx, const Vector2D& p) const {
+  if (std::fabs(p.y) < options_.wing_min_abs_y || p.x < options_.wing_min_x ||
+      p.x > options_.wing_max_x) {
+    return false;
+  }
+  constexpr double kBehind = 2.0;
+  for (const PlayerState& o : ctx.world().opponents) {
+    if (o.pos.x >= p.x - kBehind && o.pos.x <= p.x + options_.wing_lane_length &&
+        std::fabs(o.pos.y - p.y) < options_.wing_lane_half_width) {
+      return false;
+    }
+  }
+  return true;
 }
 
 std::optional<OnBallAction> RuleBasedOnBallPlanner::BestDribble(const DecisionContext& ctx) const {

@@ -210,6 +210,21 @@ struct RuleBasedPlannerOptions {
   // the default: 22 of our passes from x > 36 were his catch, the holder at
   // (51, +-20), the goalie at (51.2, +-6.5), at margin 0). 0 = off.
   int goalie_pass_margin = 0;
+  // A pass received wide (|y| >= wing_min_abs_y, x in [wing_min_x,
+  // wing_max_x]) with the touch-line lane ahead of it open -- no opponent
+  // within wing_lane_half_width of the line from the receive point
+  // wing_lane_length metres toward their by-line, nor 2 m behind it --
+  // scores wing_pass_bonus more: every one of our goals in session 26's
+  // first run (14 in 10 matches) came from a winger's dribble down the
+  // touch line into their by-line corner (4.5 such possessions a match),
+  // and the field value is indifferent between a ball out wide and one in
+  // the centre at the same x. 0 = off.
+  double wing_pass_bonus = 0.0;
+  double wing_min_abs_y = 20.0;
+  double wing_min_x = -20.0;
+  double wing_max_x = 30.0;
+  double wing_lane_length = 15.0;
+  double wing_lane_half_width = 5.0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
@@ -262,6 +277,9 @@ class RuleBasedOnBallPlanner : public OnBallPlanner {
   // Whether a receiver with the ball at `from` would have a shot that beats
   // every opponent by shot_margin after they had `head_start` cycles.
   bool OpenShotFrom(const DecisionContext& ctx, const Vector2D& from, int head_start) const;
+  // Whether a ball received at `p` is out wide with the touch-line lane
+  // toward their by-line open (the wing_* options).
+  bool OpenWingLane(const DecisionContext& ctx, const Vector2D& p) const;
   // Cycles the fastest teammate other than the kicker (seen within
   // max_receiver_pos_count) needs for the same ball.
   int TeammateReach(const DecisionContext& ctx, const Vector2D& vel) const;
