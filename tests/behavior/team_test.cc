@@ -1329,6 +1329,31 @@ TEST_F(PlannerTest, WingPassBonusFindsTheWingerWithTheLaneOpen) {
   EXPECT_EQ(d->receiver_unum, 10);
 }
 
+TEST_F(PlannerTest, WingDribbleBonusRunsDownTheOpenLine) {
+  // Our winger on the ball at the touch line in midfield, the lane ahead
+  // open, a free teammate out wide behind him (the side back) and one in
+  // the centre. With wing_pass_bonus alone he passes (the side back's
+  // receive point is out wide too); with wing_dribble_bonus he dribbles,
+  // down the line (the dribble's end stays out wide).
+  WorldState w = PlayOn(11, {0.0, 27.0}, 0.0, {0.6, 27.0});
+  w.teammates.push_back(Player(true, 5, {-12.0, 28.0}));
+  w.teammates.push_back(Player(true, 10, {6.0, 4.0}));
+  w.opponents.push_back(Player(false, 4, {3.0, 17.0}, 180.0));
+  w.opponents.push_back(Player(false, 7, {14.0, 8.0}, 180.0));
+  DecisionContext ctx(w, models_);
+  RuleBasedPlannerOptions pass_only;
+  pass_only.wing_pass_bonus = 20.0;
+  pass_only.wing_min_x = -30.0;
+  RuleBasedPlannerOptions run = pass_only;
+  run.wing_dribble_bonus = 20.0;
+  const OnBallAction passed = RuleBasedOnBallPlanner(pass_only).Plan(ctx, {});
+  EXPECT_EQ(passed.kind, OnBallAction::Kind::kPass);
+  const OnBallAction ran = RuleBasedOnBallPlanner(run).Plan(ctx, {});
+  ASSERT_EQ(ran.kind, OnBallAction::Kind::kDribble);
+  EXPECT_GE(std::fabs(ran.target.y), run.wing_min_abs_y);
+  EXPECT_GT(ran.target.x, 3.0);
+}
+
 TEST_F(PlannerTest, PressedInTheirBoxTheBlockedShotComesBeforeTheClear) {
   // Boxed in 12 m from their goal, every lane to the mouth covered: no
   // safe shot, pass or dribble; with pressed_shot_dist 0 the rules clear,

@@ -203,6 +203,8 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPassAtMargin(const Decis
   const double half_l = sp.pitch_length * 0.5 - 1.0;
   const double half_w = sp.pitch_width * 0.5 - 1.0;
   std::optional<OnBallAction> best;
+  // The holder's own lane is open: he runs (wing_dribble_bonus).
+  const bool holder_runs = options_.wing_dribble_bonus > 0.0 && OpenWingLane(ctx, w.ball.pos);
   // One buffer for every receiver's points (no allocation per receiver).
   std::vector<Vector2D> points;
   for (const PlayerState& t : w.teammates) {
@@ -264,7 +266,7 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPassAtMargin(const Decis
                          static_cast<int>(options_.pass_shot_lead_share * tr.cycles) + 1)) {
           value += options_.pass_shot_bonus;
         }
-        if (options_.wing_pass_bonus > 0.0 && OpenWingLane(ctx, tr.ball_pos)) {
+        if (options_.wing_pass_bonus > 0.0 && !holder_runs && OpenWingLane(ctx, tr.ball_pos)) {
           value += options_.wing_pass_bonus;
         }
         if (!best || value > best->value) {
@@ -365,6 +367,9 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestDribble(const DecisionCo
       a.dashes = n;
       a.dash_power = power;
       a.value = FieldValue(trap, sp);
+      if (options_.wing_dribble_bonus > 0.0 && OpenWingLane(ctx, trap)) {
+        a.value += options_.wing_dribble_bonus;
+      }
       if (!best || a.value > best->value) best = a;
       break;  // the longest safe dribble of this direction
     }

@@ -225,6 +225,15 @@ struct RuleBasedPlannerOptions {
   double wing_max_x = 30.0;
   double wing_lane_length = 15.0;
   double wing_lane_half_width = 5.0;
+  // A dribble whose end point is out wide with the lane ahead of it open
+  // (the wing_* options above) scores this much more, and while the
+  // holder's own lane is open his passes get no wing_pass_bonus: the
+  // winger runs down the line instead of passing along it. Session 26
+  // (wp1, wing_pass_bonus 20 alone): our receptions out wide rose from
+  // 30 to 34 a match, but the receiver passed on at once (his carry p50
+  // 0.2 m; 1.6 without the bonus) and fewer of them reached x 36 (1.5
+  // against 2.4 a match). 0 = off.
+  double wing_dribble_bonus = 0.0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
