@@ -89,6 +89,7 @@ configMapGenerator:
       - strategies/rules_tackle_wide.textproto
       - strategies/rules_wing_pass.textproto
       - strategies/rules_wing_run.textproto
+      - strategies/rules_wing_switch.textproto
       - strategies/rules_s24.textproto
       - strategies/rules_support_near.textproto
       - strategies/rules_support_high.textproto

@@ -1327,6 +1327,23 @@ TEST_F(PlannerTest, WingPassBonusFindsTheWingerWithTheLaneOpen) {
   const auto d = wide.BestPass(ctx_deep, 3);
   ASSERT_TRUE(d.has_value());
   EXPECT_EQ(d->receiver_unum, 10);
+  // wing_pass_max_holder_abs_y: the bonus only for a switch from a more
+  // central holder; the same pass from a holder out wide gets none.
+  RuleBasedPlannerOptions switch_only = o;
+  switch_only.wing_pass_max_holder_abs_y = 15.0;
+  const auto central = RuleBasedOnBallPlanner(switch_only).BestPass(ctx, 3);
+  ASSERT_TRUE(central.has_value());
+  EXPECT_EQ(central->receiver_unum, 11);
+  WorldState wide_holder = open;
+  wide_holder.self.pos = Vector2D(0.0, 18.0);
+  wide_holder.ball.pos = Vector2D(0.6, 18.0);
+  DecisionContext ctx_wide_holder(wide_holder, models_);
+  const auto along = wide.BestPass(ctx_wide_holder, 3);
+  const auto kept = RuleBasedOnBallPlanner(switch_only).BestPass(ctx_wide_holder, 3);
+  ASSERT_TRUE(along.has_value());
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_EQ(along->receiver_unum, 11);
+  EXPECT_EQ(kept->receiver_unum, 10);
 }
 
 TEST_F(PlannerTest, WingDribbleBonusRunsDownTheOpenLine) {

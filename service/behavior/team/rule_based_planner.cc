@@ -203,8 +203,10 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPassAtMargin(const Decis
   const double half_l = sp.pitch_length * 0.5 - 1.0;
   const double half_w = sp.pitch_width * 0.5 - 1.0;
   std::optional<OnBallAction> best;
-  // The holder's own lane is open: he runs (wing_dribble_bonus).
-  const bool holder_runs = options_.wing_dribble_bonus > 0.0 && OpenWingLane(ctx, w.ball.pos);
+  // No wing_pass_bonus from this holder: his own lane is open (he runs,
+  // wing_dribble_bonus), or he is wide himself (wing_pass_max_holder_abs_y).
+  const bool no_wing_bonus = (options_.wing_dribble_bonus > 0.0 && OpenWingLane(ctx, w.ball.pos)) ||
+                           std::fabs(w.ball.pos.y) >= options_.wing_pass_max_holder_abs_y;
   // One buffer for every receiver's points (no allocation per receiver).
   std::vector<Vector2D> points;
   for (const PlayerState& t : w.teammates) {
@@ -266,7 +268,7 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPassAtMargin(const Decis
                          static_cast<int>(options_.pass_shot_lead_share * tr.cycles) + 1)) {
           value += options_.pass_shot_bonus;
         }
-        if (options_.wing_pass_bonus > 0.0 && !holder_runs && OpenWingLane(ctx, tr.ball_pos)) {
+        if (options_.wing_pass_bonus > 0.0 && !no_wing_bonus && OpenWingLane(ctx, tr.ball_pos)) {
           value += options_.wing_pass_bonus;
         }
         if (!best || value > best->value) {

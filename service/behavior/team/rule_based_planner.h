@@ -234,6 +234,12 @@ struct RuleBasedPlannerOptions {
   // 0.2 m; 1.6 without the bonus) and fewer of them reached x 36 (1.5
   // against 2.4 a match). 0 = off.
   double wing_dribble_bonus = 0.0;
+  // wing_pass_bonus only for passes from a ball more central than this
+  // (|y| below it, metres): a switch out to the wing, not a pass along
+  // it. Session 26 (wr1, wing_pass_bonus and wing_dribble_bonus 20 from
+  // x -20): 44 receptions out wide a match, the receiver passing on at
+  // once (carry p50 0.1 m), 4-30 in 8 matches. Beyond the pitch = off.
+  double wing_pass_max_holder_abs_y = 1000.0;
 };
 
 class RuleBasedOnBallPlanner : public OnBallPlanner {
