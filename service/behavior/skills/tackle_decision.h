@@ -46,7 +46,8 @@ struct TackleOptions {
   // A failed tackle freezes the tackler for 10 cycles: at the touch line
   // their winger then runs into our by-line corner unopposed (session 25:
   // 13-23 such dribbles a 10-match run, a quarter of the goals against
-  // within 60 cycles of one). Beyond the pitch = off.
+  // within 60 cycles of one). Session 26 (rules_tackle_wide, 20): 8-30
+  // in 10 matches, as many of those dribbles. Beyond the pitch = off.
   double danger_max_abs_y = 1000.0;
 };
 
