@@ -289,18 +289,19 @@ TEST_F(SkillsTest, NoTackleForAFreeBallOrALowProbability) {
   EXPECT_FALSE(DecideTackle(side).has_value());
 }
 
+// A ball distance straight ahead of the body whose tackle probability lies
+// between the danger threshold and the general one (0 if none).
+double BetweenTackleThresholds(const ServerParam& sp, const TackleOptions& o) {
+  for (double x = 0.5; x < 2.5; x += 0.02) {
+    const double p = TackleSuccessProbability(sp, {0.0, 0.0}, 0.0, {x, 0.0});
+    if (p > o.min_probability_danger + 0.02 && p < o.min_probability - 0.02) return x;
+  }
+  return 0.0;
+}
+
 TEST_F(SkillsTest, TacklesAtALowerProbabilityNearOurGoal) {
   const TackleOptions o;
-  // Find a ball distance ahead of the body with a probability between the
-  // danger threshold and the general one.
-  double d = 0.0;
-  for (double x = 0.5; x < 2.5; x += 0.02) {
-    const double p = TackleSuccessProbability(mp_.server, {0.0, 0.0}, 0.0, {x, 0.0});
-    if (p > o.min_probability_danger + 0.02 && p < o.min_probability - 0.02) {
-      d = x;
-      break;
-    }
-  }
+  const double d = BetweenTackleThresholds(mp_.server, o);
   ASSERT_GT(d, 0.0);
   auto make = [&](double x) {
     WorldState w = PlayOn(4, {x, 0.0}, 0.0, {x + d, 0.0});
@@ -321,14 +322,7 @@ TEST_F(SkillsTest, TacklesAtALowerProbabilityNearOurGoal) {
 // does not tackle (the general one applies).
 TEST_F(SkillsTest, TheLowTackleThresholdStopsAtDangerMaxAbsY) {
   TackleOptions o;
-  double d = 0.0;
-  for (double x = 0.5; x < 2.5; x += 0.02) {
-    const double p = TackleSuccessProbability(mp_.server, {0.0, 0.0}, 0.0, {x, 0.0});
-    if (p > o.min_probability_danger + 0.02 && p < o.min_probability - 0.02) {
-      d = x;
-      break;
-    }
-  }
+  const double d = BetweenTackleThresholds(mp_.server, o);
   ASSERT_GT(d, 0.0);
   auto make = [&](double y) {
     WorldState w = PlayOn(4, {-42.0, y}, 0.0, {-42.0 + d, y});

@@ -206,7 +206,7 @@ std::optional<OnBallAction> RuleBasedOnBallPlanner::BestPassAtMargin(const Decis
   // No wing_pass_bonus from this holder: his own lane is open (he runs,
   // wing_dribble_bonus), or he is wide himself (wing_pass_max_holder_abs_y).
   const bool no_wing_bonus = (options_.wing_dribble_bonus > 0.0 && OpenWingLane(ctx, w.ball.pos)) ||
-                           std::fabs(w.ball.pos.y) >= options_.wing_pass_max_holder_abs_y;
+                             std::fabs(w.ball.pos.y) >= options_.wing_pass_max_holder_abs_y;
   // One buffer for every receiver's points (no allocation per receiver).
   std::vector<Vector2D> points;
   for (const PlayerState& t : w.teammates) {

@@ -238,7 +238,7 @@ struct RuleBasedPlannerOptions {
   // (|y| below it, metres): a switch out to the wing, not a pass along
   // it. Session 26 (wr1, wing_pass_bonus and wing_dribble_bonus 20 from
   // x -20): 44 receptions out wide a match, the receiver passing on at
-  // once (carry p50 0.1 m), 4-30 in 8 matches. Beyond the pitch = off.
+  // once (carry p50 0.1 m), 6-33 in 10 matches. Beyond the pitch = off.
   double wing_pass_max_holder_abs_y = 1000.0;
 };
 
