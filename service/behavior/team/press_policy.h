@@ -66,8 +66,8 @@ struct PressOptions {
   // slows while the dribbler carries it on. Session 25: our chaser
   // started goal-side of helios-base's winger and ended 3-11 m behind
   // him. Session 26 (rules_chase_path, 0.7): their dribbles into our
-  // by-line corner 29 in 20 matches (41 in the default's 20), goals
-  // against the same (45 and 46). 0 = off.
+  // by-line corner 44 in 30 matches (56 in the default's 30), goals
+  // against the same (66 and 63). 0 = off.
   double dribbler_speed = 0.0;
   int dribbler_max_cycles = 20;
   double dribbler_max_x = 0.0;

@@ -229,15 +229,15 @@ struct RuleBasedPlannerOptions {
   // (the wing_* options above) scores this much more, and while the
   // holder's own lane is open his passes get no wing_pass_bonus: the
   // winger runs down the line instead of passing along it. Session 26
-  // (wp1, wing_pass_bonus 20 alone): our receptions out wide rose from
-  // 30 to 34 a match, but the receiver passed on at once (his carry p50
-  // 0.2 m; 1.6 without the bonus) and fewer of them reached x 36 (1.5
-  // against 2.4 a match). 0 = off.
+  // (wp1, wing_pass_bonus 20 alone): 34 receptions out wide a match
+  // (24-35 in three runs of the default), the receiver passing on at once
+  // (his carry p50 0.2 m; 1.2-2.3 in the default's runs), 2.7 of them a
+  // match at x 36 in the same possession (2.4-3.1). 0 = off.
   double wing_dribble_bonus = 0.0;
   // wing_pass_bonus only for passes from a ball more central than this
   // (|y| below it, metres): a switch out to the wing, not a pass along
   // it. Session 26 (wr1, wing_pass_bonus and wing_dribble_bonus 20 from
-  // x -20): 44 receptions out wide a match, the receiver passing on at
+  // x -20): 46 receptions out wide a match, the receiver passing on at
   // once (carry p50 0.1 m), 6-33 in 10 matches. Beyond the pitch = off.
   double wing_pass_max_holder_abs_y = 1000.0;
 };
