@@ -246,19 +246,21 @@ InterceptResult InterceptEstimator::Estimate(const InterceptPlayer& player,
   return res;
 }
 
+InterceptPlayer SelfInterceptPlayer(const WorldState& world) {
+  InterceptPlayer p;
+  p.body = {world.self.pos, world.self.vel, world.self.body};
+  p.type_id = world.self.type_id;
+  p.goalie = world.self.goalie;
+  p.ours = true;
+  p.effort = world.self.effort;
+  p.frozen = std::max(world.self.tackle_expires, world.self.foul_charged);
+  return p;
+}
+
 InterceptTable InterceptEstimator::Build(const WorldState& world) const {
   InterceptTable table;
   BallKinematics ball{world.ball.pos, world.ball.vel};
-  {
-    InterceptPlayer p;
-    p.body = {world.self.pos, world.self.vel, world.self.body};
-    p.type_id = world.self.type_id;
-    p.goalie = world.self.goalie;
-    p.ours = true;
-    p.effort = world.self.effort;
-    p.frozen = std::max(world.self.tackle_expires, world.self.foul_charged);
-    table.self_ = Estimate(p, ball);
-  }
+  table.self_ = Estimate(SelfInterceptPlayer(world), ball);
   auto one = [&](const PlayerState& s) {
     InterceptPlayer p;
     p.body = {s.pos, s.vel, s.body};

@@ -71,6 +71,10 @@ struct InterceptPlayer {
   double tackle_probability = -1.0;
 };
 
+// Self of `world` as the estimator sees it (its effort, frozen while its
+// tackle or a foul lasts).
+InterceptPlayer SelfInterceptPlayer(const WorldState& world);
+
 class InterceptTable {
  public:
   InterceptTable() = default;

@@ -616,10 +616,8 @@ TEST(PressPolicyTest, TheChaserMeetsTheDribblerOnHisPath) {
   EXPECT_NEAR(spot->y, holder.y, 1e-6);  // on his line
   EXPECT_LT(spot->x, holder.x - 1.0);    // ahead of him
   // Self reaches it no later than he does.
-  InterceptPlayer me;
-  me.body = ctx.SelfBody();
-  me.type_id = w.self.type_id;
-  const InterceptResult r = models.intercept().Estimate(me, BallKinematics{*spot, Vector2D()});
+  const InterceptResult r =
+      models.intercept().Estimate(SelfInterceptPlayer(w), BallKinematics{*spot, Vector2D()});
   ASSERT_TRUE(r.reachable());
   EXPECT_LE(r.cycles, static_cast<int>(std::lround((holder.x - spot->x) / 0.7)));
   // Ahead of the free ball's intercept point.

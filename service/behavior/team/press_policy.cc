@@ -64,12 +64,7 @@ std::optional<Vector2D> PressPolicy::DribblerPathSpot(const DecisionContext& ctx
   if (dir.Length() < 1e-6) return std::nullopt;
   const Vector2D step = dir.WithLength(options_.dribbler_speed);
 
-  InterceptPlayer me;
-  me.body = ctx.SelfBody();
-  me.type_id = w.self.type_id;
-  me.ours = true;
-  me.effort = w.self.effort;
-  me.frozen = w.self.tackle_expires;
+  const InterceptPlayer me = SelfInterceptPlayer(w);
   const InterceptEstimator& est = ctx.models().intercept();
   for (int t = 1; t <= options_.dribbler_max_cycles; ++t) {
     Vector2D q = holder.pos + step * static_cast<double>(t);
