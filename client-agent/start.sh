@@ -19,6 +19,7 @@
 #   and stops it (by pid) when the players have ended.
 # - Waits for all players; on SIGINT/SIGTERM it stops every child by pid.
 # - Binaries: $SS2D_BIN_DIR, else ../build/bin relative to this script.
+# - $SS2D_COACH_ARGS: extra ss2d-coach flags (e.g. "--late_subs").
 set -u
 
 usage() {
@@ -221,7 +222,9 @@ done
 
 if [ "$COACH" = 1 ]; then
   if [ -x "$COACH_BIN" ]; then
-    "$COACH_BIN" --host "$HOST" --port "$COACH_PORT" --team "$TEAM" --log_level info &
+    # shellcheck disable=SC2086  # SS2D_COACH_ARGS: extra ss2d-coach flags, split on spaces
+    "$COACH_BIN" --host "$HOST" --port "$COACH_PORT" --team "$TEAM" --log_level info \
+      ${SS2D_COACH_ARGS:-} &
     COACH_PID=$!
   else
     echo "start.sh: no ss2d-coach at $COACH_BIN; playing without a coach" >&2

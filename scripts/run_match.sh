@@ -14,6 +14,7 @@
 #   OUT=logs/match-<time>                   where logs go
 #   FULLSTATE=1                             send our side fullstate (ground truth)
 #   COACH=0                                 play without our online coach (ss2d-coach)
+#   COACH_ARGS="..."                        extra ss2d-coach flags (e.g. --late_subs)
 #   AGENT_ARGS="..."                        extra ss2d-agent flags (after --)
 #   BRAIN_ARGS="..."                        extra ss2d-brain flags
 #   WORLD_TRACE=1                           the brain writes its world-model and decision
@@ -93,6 +94,7 @@ our_flags=(-h 127.0.0.1 -p "$PORT" -t "$OUR_NAME" --brain "$BRAIN_ADDRESS"
            --match-id "m$PORT" --stats-dir "$OUT/agent-stats")
 [[ "${FULLSTATE:-0}" == 1 ]] && our_flags+=(--fullstate)
 [[ "${COACH:-1}" == 0 ]] && our_flags+=(--no-coach)
+export SS2D_COACH_ARGS="${COACH_ARGS:-}"
 start_ours() {
   if [[ -n "${OURS:-}" ]]; then
     (cd "$OUT" && exec setsid "$OURS" -h 127.0.0.1 -p "$PORT" -t "$OUR_NAME" \

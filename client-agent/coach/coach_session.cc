@@ -83,6 +83,7 @@ std::vector<std::string> CoachSession::OnMessage(std::string_view datagram) {
       ++thinks_since_send_;
       SendPending(&out);
     }
+    SubstituteTired(&out);
     SayOpponentTypes(&out);
     out.push_back("(done)");
     if (time_over_) finished_ = true;
@@ -97,6 +98,7 @@ std::vector<std::string> CoachSession::OnMessage(std::string_view datagram) {
   if (head == "warning" || head == "error") {
     // no_such_player: that player has not connected yet; it is asked again.
     const bool expected = TextAt(message, 1) == "no_such_player";
+    if (TextAt(message, 1) == "no_subs_left") late_subs_sent_ = subs_max_;
     Log(expected ? LogLevel::kDebug : LogLevel::kWarning,
         absl::StrCat("server: ", std::string(message.source())));
     return out;
@@ -127,18 +129,24 @@ std::vector<std::string> CoachSession::OnMessage(std::string_view datagram) {
 void CoachSession::OnSeeGlobal(const SexpNode& message) {
   if (!analyzer_) return;
   const bool moved_by_rules = play_mode_ != "play_on";
+  const bool track_ours = fatigue_ != nullptr;
   // ((p "TEAM" UNUM [goalie]) X Y VX VY BODY NECK [POINT] [t|k|f] [r|y])
   for (size_t i = 2; i < message.size(); ++i) {
     const SexpNode object = message[i];
     if (!object.is_list() || object.size() < 5 || !object[0].is_list()) continue;
     const SexpNode name = object[0];
     if (name.size() < 3 || !name[0].IsAtom("p") || !name[1].is_string()) continue;
-    if (name[1].text() == options_.team) continue;
+    const bool ours = name[1].text() == options_.team;
+    if (ours && !track_ours) continue;
     int unum = 0;
     double v[4];
     bool ok = ParseInt(name[2].text(), &unum);
     for (size_t k = 0; k < 4 && ok; ++k) ok = ParseFiniteDouble(object[k + 1].text(), &v[k]);
     if (!ok) continue;
+    if (ours) {
+      fatigue_->Observe(time_, unum, Vector2D(v[2], v[3]), moved_by_rules);
+      continue;
+    }
     analyzer_->Observe(time_, unum, Vector2D(v[0], v[1]), Vector2D(v[2], v[3]), moved_by_rules);
   }
 }
@@ -206,9 +214,60 @@ void CoachSession::PlanIfReady() {
   if (pp.has_pt_max()) assigner.pt_max = static_cast<int>(pp.pt_max());
   planned_ = AssignPlayerTypes(match->types, assigner);
   planned_ready_ = true;
+  if (options_.late_subs) {
+    types_ = match->types;
+    fatigue_ = std::make_unique<FatigueTracker>(match->types, match->server);
+    half_stamina_ = std::max(0.0, match->server.stamina_capacity) + match->server.stamina_max;
+    if (pp.has_subs_max()) subs_max_ = static_cast<int>(pp.subs_max());
+    for (int unum = 1; unum <= 11; ++unum) {
+      const int type = std::max(0, planned_[static_cast<size_t>(unum)]);
+      on_field_types_[static_cast<size_t>(unum)] = type;
+      fatigue_->SetType(unum, type, true);
+    }
+  }
   std::string plan;
   for (int unum = 1; unum <= 11; ++unum) absl::StrAppend(&plan, " ", unum, ":", planned_[unum]);
   Log(LogLevel::kInfo, absl::StrCat("player types planned:", plan));
+}
+
+void CoachSession::SubstituteTired(std::vector<std::string>* out) {
+  if (!fatigue_ || !options_.late_subs || late_subs_sent_ >= subs_max_) return;
+  if (time_ < options_.late_sub_min_time || time_ == last_late_sub_time_) return;
+  if (play_mode_ == "play_on" || play_mode_ == "time_over" || play_mode_ == "before_kick_off" ||
+      play_mode_.find("penalty") != std::string::npos) {
+    return;
+  }
+  // The most tired field player not yet replaced.
+  int tired = 0;
+  for (int unum = 2; unum <= 11; ++unum) {
+    if (late_subbed_[static_cast<size_t>(unum)]) continue;
+    if (tired == 0 || fatigue_->Spent(unum) > fatigue_->Spent(tired)) tired = unum;
+  }
+  if (tired == 0 || fatigue_->Spent(tired) < options_.late_sub_spent_share * half_stamina_) return;
+  // The fastest type nobody of ours plays (pt_max 1: one of each on the
+  // field; a type used before is refused by the server, so it is not
+  // taken again either).
+  int best = -1;
+  for (size_t id = 1; id < types_.size(); ++id) {
+    bool used = false;
+    for (int unum = 1; unum <= 11; ++unum)
+      used = used || on_field_types_[static_cast<size_t>(unum)] == static_cast<int>(id);
+    for (int unum = 1; unum <= 11; ++unum)
+      used = used || planned_[static_cast<size_t>(unum)] == static_cast<int>(id);
+    if (used) continue;
+    if (best < 0 || types_[id].real_speed_max > types_[static_cast<size_t>(best)].real_speed_max) {
+      best = static_cast<int>(id);
+    }
+  }
+  if (best < 0) return;
+  out->push_back(absl::StrCat("(change_player_type ", tired, " ", best, ")"));
+  Log(LogLevel::kInfo, absl::StrCat("late substitution at ", time_, ": ", tired, " (spent ",
+                                    static_cast<int>(fatigue_->Spent(tired)), ") -> type ", best));
+  on_field_types_[static_cast<size_t>(tired)] = best;
+  late_subbed_[static_cast<size_t>(tired)] = true;
+  fatigue_->SetType(tired, best, true);
+  last_late_sub_time_ = time_;
+  ++late_subs_sent_;
 }
 
 void CoachSession::SendPending(std::vector<std::string>* out) {

@@ -20,6 +20,13 @@
 //    or `say_refresh_cycles` passed, and the server takes freeform
 //    messages (outside play_on, or in play_on's 20-cycle window every
 //    600 cycles), at most `max_says` times;
+//  - with `late_subs`, from late_sub_min_time on and outside play_on, it
+//    replaces the field player who has spent the most stamina this half
+//    (FatigueTracker, from see_global), once that is late_sub_spent_share
+//    of what the half gives (stamina_capacity + stamina_max), by a fresh
+//    player of the fastest type not on the field, one a cycle, up to
+//    subs_max: a player whose capacity is empty recovers nothing for the
+//    rest of the half, and a substitute starts with all of it;
 //  - it is finished at the first (think) after the referee's time_over
 //    (answered: the server waits for that (done) too).
 // A message it cannot parse is counted and logged, never fatal.
@@ -34,6 +41,7 @@
 #include <string_view>
 #include <vector>
 
+#include "client-agent/coach/fatigue_tracker.h"
 #include "service/behavior/team/player_type_assigner.h"
 #include "service/world/opponent_type_analyzer.h"
 #include "ss2d/brain/v1/sensors.pb.h"
@@ -59,6 +67,10 @@ struct CoachOptions {
   // freeform_send_period).
   int freeform_wait_period = 600;
   int freeform_send_period = 20;
+  // Late substitutions of tired players (see above). Off by default.
+  bool late_subs = false;
+  int late_sub_min_time = 4500;
+  double late_sub_spent_share = 0.75;
 };
 
 class CoachSession {
@@ -86,6 +98,11 @@ class CoachSession {
   // all -1 before the parameters arrived.
   std::array<int, 12> opponent_types() const;
   int says() const { return says_; }
+  // Late substitutions sent (each at most once a player).
+  int late_subs() const { return late_subs_sent_; }
+  // The estimated stamina our player `unum` spent this half (0 before the
+  // parameters arrived).
+  double spent(int unum) const { return fatigue_ ? fatigue_->Spent(unum) : 0.0; }
 
  private:
   void OnParams(const brain::v1::ServerMessage& m);
@@ -93,6 +110,7 @@ class CoachSession {
   void SendPending(std::vector<std::string>* out);
   void OnSeeGlobal(const SexpNode& message);
   void SayOpponentTypes(std::vector<std::string>* out);
+  void SubstituteTired(std::vector<std::string>* out);
   bool CanSayFreeform() const;
 
   CoachOptions options_;
@@ -115,6 +133,14 @@ class CoachSession {
   int last_say_time_ = -1;
   int says_ = 0;
   int play_on_start_ = 0;
+  std::unique_ptr<FatigueTracker> fatigue_;
+  std::vector<PlayerType> types_;
+  double half_stamina_ = 0.0;  // stamina_capacity + stamina_max
+  int subs_max_ = 3;
+  int late_subs_sent_ = 0;
+  int last_late_sub_time_ = -1;
+  std::array<bool, 12> late_subbed_{};
+  std::array<int, 12> on_field_types_{};
 };
 
 }  // namespace ss2d::agent

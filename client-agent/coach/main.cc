@@ -40,6 +40,13 @@ ABSL_FLAG(std::string, type_priority, "2,3,10,9,11,6,4,5,7,8",
 ABSL_FLAG(
     int, init_timeout_ms, 10000,
     "give up when the server has not accepted the init within this (it waits for a player), ms");
+ABSL_FLAG(bool, late_subs, false,
+          "late in the match, outside play_on, replace the players who have spent the most "
+          "stamina this half by fresh ones (up to subs_max)");
+ABSL_FLAG(int, late_sub_min_time, 4500, "the first cycle of a late substitution");
+ABSL_FLAG(double, late_sub_spent_share, 0.75,
+          "a late substitution once the player's estimated spend this half is this share of "
+          "stamina_capacity + stamina_max");
 ABSL_FLAG(int, server_timeout_ms, 5000, "exit when the server has been silent this long, ms");
 ABSL_FLAG(std::string, log_level, "warning", "error, warning, info or debug");
 
@@ -70,6 +77,9 @@ int main(int argc, char** argv) {
   options.team = team;
   options.substitute = absl::GetFlag(FLAGS_substitute);
   options.tell_opponent_types = absl::GetFlag(FLAGS_tell_opponent_types);
+  options.late_subs = absl::GetFlag(FLAGS_late_subs);
+  options.late_sub_min_time = absl::GetFlag(FLAGS_late_sub_min_time);
+  options.late_sub_spent_share = absl::GetFlag(FLAGS_late_sub_spent_share);
   options.assigner.priority.clear();
   for (absl::string_view part :
        absl::StrSplit(absl::GetFlag(FLAGS_type_priority), ',', absl::SkipEmpty())) {

@@ -161,7 +161,8 @@ BodyCmd ChainStrategy::GoTo(const DecisionContext& ctx, const Vector2D& target, 
   const SelfState& self = ctx.self();
   GoToPointOptions go;
   go.dist_thr = dist_thr;
-  go.max_power = stamina_.LimitDashPower(self, ctx.type(), ctx.sp(), 100.0, urgency);
+  go.max_power =
+      stamina_.LimitDashPower(self, ctx.type(), ctx.sp(), 100.0, urgency, ctx.HalfCyclesLeft());
   go.wide_omni_dash_dist = config_.position_omni_dash_dist;
   go.wide_omni_min_rate = config_.position_omni_min_rate;
   search_stats_.target = target;
@@ -360,8 +361,8 @@ BodyCmd ChainStrategy::FieldPlayer(const DecisionContext& ctx, const DecisionBud
     search_stats_.intent = "set_play_go";
     GoToPointOptions go;
     go.dist_thr = std::max(0.3, ctx.type().kickable_area * 0.5);
-    go.max_power =
-        stamina_.LimitDashPower(w.self, ctx.type(), ctx.sp(), 100.0, RunUrgency::kNormal);
+    go.max_power = stamina_.LimitDashPower(w.self, ctx.type(), ctx.sp(), 100.0, RunUrgency::kNormal,
+                                           ctx.HalfCyclesLeft());
     if (auto cmd = GoToPoint(ctx.body(), w.self, w.ball.pos, go)) return *cmd;
     return TurnTo(ctx.body(), w.self, w.ball.pos);
   }

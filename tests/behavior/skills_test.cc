@@ -437,6 +437,64 @@ TEST_F(SkillsTest, PlannedRunSharesWhatIsAboveTheFloor) {
               self.recovery * type.stamina_inc_max, 1e-9);
 }
 
+TEST_F(SkillsTest, AnEmptyCapacitySpendsWhatIsLeftAndPacingSpreadsIt) {
+  StaminaOptions options;
+  options.use_empty_capacity = true;
+  const StaminaPolicy policy(options);
+  const ServerParam& sp = mp_.server;
+  const PlayerType& type = mp_.Type(0);
+  const double floor = sp.recover_dec_thr * sp.stamina_max + options.reserve;
+  SelfState self;
+  self.stamina = floor;
+  self.stamina_capacity = 0.0;
+  // Nothing recovers any more: a critical run spends the stamina left and
+  // the extra_stamina rcssserver adds to a dash.
+  EXPECT_DOUBLE_EQ(policy.LimitDashPower(self, type, sp, 100.0, RunUrgency::kCritical),
+                   std::min(sp.max_dash_power, floor + type.extra_stamina));
+  // A normal run below tired_share takes what a dash at stamina 0 gets.
+  EXPECT_DOUBLE_EQ(policy.LimitDashPower(self, type, sp, 100.0, RunUrgency::kNormal),
+                   type.extra_stamina);
+  // At stamina 0 every dash still gets extra_stamina; a planned run of 8
+  // dashes shares stamina + extra_stamina, and every one of them gets
+  // that power from the server (the dash takes min(power, stamina +
+  // extra_stamina), then stamina -= that, down to 0).
+  self.stamina = 0.0;
+  EXPECT_DOUBLE_EQ(policy.LimitDashPower(self, type, sp, 100.0, RunUrgency::kCritical),
+                   type.extra_stamina);
+  EXPECT_DOUBLE_EQ(policy.PlannedRunPower(self, type, sp, 8), type.extra_stamina);
+  self.stamina = 600.0;
+  const double p = policy.PlannedRunPower(self, type, sp, 8);
+  EXPECT_NEAR(p, (600.0 + type.extra_stamina) / 8.0, 1e-9);
+  double stamina = self.stamina;
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_GE(stamina + type.extra_stamina, p - 1e-9) << i;
+    stamina = std::max(0.0, stamina - std::min(p, stamina + type.extra_stamina));
+  }
+  // Off (the default), the floor stays and nothing is spent.
+  self.stamina = floor;
+  EXPECT_DOUBLE_EQ(StaminaPolicy().LimitDashPower(self, type, sp, 100.0, RunUrgency::kCritical),
+                   0.0);
+
+  // Pacing: 900 capacity left over 100 cycles is 9 a cycle, below the 45
+  // that recovers: a tired normal run takes 9 (plus its share of the
+  // stamina above the floor), a fresh one full power, a critical one is
+  // not paced, and without the cycles left nothing changes.
+  StaminaOptions paced_options;
+  paced_options.pace_factor = 1.0;
+  const StaminaPolicy paced(paced_options);
+  self.stamina = 3000.0;
+  self.stamina_capacity = 900.0;
+  const double per_cycle = (900.0 + (3000.0 - floor)) / 100.0;
+  EXPECT_NEAR(paced.LimitDashPower(self, type, sp, 100.0, RunUrgency::kNormal, 100), per_cycle,
+              1e-9);
+  EXPECT_NEAR(paced.LimitDashPower(self, type, sp, 100.0, RunUrgency::kNormal, -1),
+              self.recovery * type.stamina_inc_max, 1e-9);
+  EXPECT_DOUBLE_EQ(paced.LimitDashPower(self, type, sp, 100.0, RunUrgency::kCritical, 100),
+                   std::min(100.0, 3000.0 - floor + self.recovery * type.stamina_inc_max));
+  self.stamina = sp.stamina_max;
+  EXPECT_DOUBLE_EQ(paced.LimitDashPower(self, type, sp, 100.0, RunUrgency::kNormal, 100), 100.0);
+}
+
 TEST_F(SkillsTest, ViewKeepsTheBallInSightAndNarrowsNearIt) {
   WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {-3.0, 4.0});
   w.ball.pos_count = 2;

@@ -6,4 +6,5 @@ ss2d_test(protocol_server_message_parser_test
   DEPS ss2d_protocol LABELS protocol)
 ss2d_test(protocol_command_writer_test SRCS command_writer_test.cc DEPS ss2d_protocol LABELS protocol)
 ss2d_test(protocol_malformed_input_test SRCS malformed_input_test.cc DEPS ss2d_protocol LABELS protocol)
-ss2d_test(coach_session_test SRCS coach_session_test.cc DEPS ss2d_coach LABELS protocol)
+ss2d_test(coach_session_test SRCS coach_session_test.cc fatigue_tracker_test.cc DEPS ss2d_coach
+          LABELS protocol)

@@ -198,6 +198,79 @@ TEST(CoachSessionTest, TellsTheOpponentsTypesWhenFreeformIsAllowed) {
   EXPECT_EQ(session.says(), 1);
 }
 
+TEST(CoachSessionTest, LateSubstitutionReplacesTheMostTiredPlayerOutsidePlayOn) {
+  CoachOptions options;
+  options.team = "TestTeam";
+  options.late_subs = true;
+  options.late_sub_min_time = 30;
+  options.late_sub_spent_share = 0.01;  // about 1,400 of the half's 138,600
+  CoachSession session(options);
+  for (const std::string& m : CoachInbound()) {
+    if (m.rfind("(see_global", 0) == 0) break;  // init and the parameters
+    session.OnMessage(m);
+  }
+  ASSERT_TRUE(session.planned());
+  // Our 7 starts and stops every other cycle (a dash each time), our 5
+  // stands; nobody else is seen.
+  auto see = [](int t) {
+    char buf[256];
+    std::snprintf(buf, sizeof(buf),
+                  "(see_global %d ((g r) 52.5 0) ((b) 0 0 0 0) ((p \"TestTeam\" 5) 1 1 0 0 0 0) "
+                  "((p \"TestTeam\" 7) 5 5 %.2f 0 0 0))",
+                  t, t % 2 == 0 ? 0.0 : 0.3);
+    return std::string(buf);
+  };
+  auto subs_in = [](const std::vector<std::string>& sent) {
+    std::vector<std::string> subs;
+    for (const std::string& c : sent)
+      if (c.rfind("(change_player_type", 0) == 0) subs.push_back(c);
+    return subs;
+  };
+  session.OnMessage("(hear 1 referee play_on)");
+  std::vector<std::string> sent;
+  for (int t = 1; t <= 40; ++t) {
+    session.OnMessage(see(t));
+    for (std::string& c : session.OnMessage("(think)")) sent.push_back(std::move(c));
+  }
+  EXPECT_TRUE(subs_in(sent).empty());  // play_on: no substitution
+  EXPECT_GT(session.spent(7), 1400.0);
+  EXPECT_DOUBLE_EQ(session.spent(5), 0.0);
+  session.OnMessage("(hear 41 referee kick_in_l)");
+  session.OnMessage(see(41));
+  const std::vector<std::string> subs = subs_in(session.OnMessage("(think)"));
+  ASSERT_EQ(subs.size(), 1u);
+  EXPECT_EQ(subs[0].rfind("(change_player_type 7 ", 0), 0u) << subs[0];
+  // The new type is none of the eleven planned before the kick-off.
+  const int type = std::atoi(subs[0].c_str() + 22);
+  for (int unum = 1; unum <= 11; ++unum) EXPECT_NE(session.planned_types()[unum], type) << unum;
+  EXPECT_EQ(session.late_subs(), 1);
+  EXPECT_DOUBLE_EQ(session.spent(7), 0.0);  // the substitute is fresh
+  // Our 5 has spent nothing: no second substitution.
+  session.OnMessage(see(42));
+  EXPECT_TRUE(subs_in(session.OnMessage("(think)")).empty());
+}
+
+TEST(CoachSessionTest, NoLateSubstitutionBeforeItsTimeOrWhenOff) {
+  for (const bool on : {true, false}) {
+    CoachOptions options;
+    options.team = "TestTeam";
+    options.late_subs = on;
+    options.late_sub_min_time = on ? 1000 : 0;
+    options.late_sub_spent_share = 0.0;
+    CoachSession session(options);
+    for (const std::string& m : CoachInbound()) {
+      if (m.rfind("(see_global", 0) == 0) break;
+      session.OnMessage(m);
+    }
+    session.OnMessage("(hear 5 referee kick_in_l)");
+    for (int t = 5; t <= 20; ++t) {
+      for (const std::string& c : session.OnMessage("(think)"))
+        EXPECT_NE(c.rfind("(change_player_type", 0), 0u) << c;
+    }
+    EXPECT_EQ(session.late_subs(), 0);
+  }
+}
+
 TEST(CoachSessionTest, InitCommandNamesTheTeamAndVersion) {
   EXPECT_EQ(CoachSession::InitCommand("SS2D"), "(init SS2D (version 18))");
 }

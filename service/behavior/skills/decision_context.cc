@@ -17,6 +17,12 @@ DecisionContext::DecisionContext(const WorldState& world, const SkillModels& mod
   kickable_ = world.self.pos.Dist(world.ball.pos) <= type().kickable_area;
 }
 
+int DecisionContext::HalfCyclesLeft() const {
+  const int half = sp().half_time_cycles;
+  if (half <= 0) return -1;
+  return half - std::max(0, world_.cycle) % half;
+}
+
 BodyKinematics DecisionContext::SelfBody() const {
   return {world_.self.pos, world_.self.vel, world_.self.body};
 }

@@ -29,6 +29,10 @@ class DecisionContext {
   const PlayerModel& body() const { return models_.body(world_.self.type_id); }
   const InterceptTable& intercept() const { return intercept_; }
 
+  // Cycles to the end of the current half (half_time_cycles apart; -1
+  // when the server sets no half time).
+  int HalfCyclesLeft() const;
+
   // The ball is inside self's kickable area now.
   bool kickable() const { return kickable_; }
   // Self's moving state and stamina as the physics models take them.

@@ -9,6 +9,9 @@
 // the half's remaining stamina_capacity), so stamina no longer falls; a
 // player far from play recovers (walks) when not fresh. A run of several
 // planned dashes (a dribble) shares what is above the floor among them.
+// The half's stamina_capacity bounds what recovers: with use_empty_capacity
+// a player whose capacity is used up spends what is left (see the option),
+// and pace_factor spreads the capacity over the rest of the half.
 // Pure functions of the inputs; thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_SKILLS_STAMINA_POLICY_H_
 #define SS2D_SERVICE_BEHAVIOR_SKILLS_STAMINA_POLICY_H_
@@ -36,15 +39,34 @@ struct StaminaOptions {
   double recover_share = 0.8;
   // Power of a recovering player's walk (fraction of the recoverable).
   double recover_power_factor = 0.5;
+  // Once the half's stamina_capacity is used up nothing recovers any more,
+  // so the recovery-loss threshold no longer matters: the floor is 0 and a
+  // dash may also use the type's extra_stamina (rcssserver limits a dash
+  // to stamina + extra_stamina, and a dash at stamina 0 gets that much
+  // each cycle). Off, a player whose capacity is empty stands still at the
+  // floor for the rest of the half: session 27, in ctl1's m04 all ten
+  // field players from cycle 5800 (their capacity empty from 2500-2900 in
+  // the first half, 5300-5800 in the second), and over session 26's 110
+  // matches 72 of the 372 goals against came in the last 500 cycles of a
+  // half (33-43 in each other 500), 6 of our 100 (13-24). false = off.
+  bool use_empty_capacity = false;
+  // Pacing: when > 0, a normal run below tired_share and a recovering walk
+  // take no more than pace_factor times what the half has left per cycle
+  // ((stamina_capacity + stamina above the floor) / cycles left in the
+  // half) instead of the recoverable, so the capacity lasts to half time.
+  // 0 = off.
+  double pace_factor = 0.0;
 };
 
 class StaminaPolicy {
  public:
   explicit StaminaPolicy(const StaminaOptions& options = {}) : options_(options) {}
 
-  // The dash power to use instead of `wanted` (>= 0).
+  // The dash power to use instead of `wanted` (>= 0). `half_cycles_left`
+  // (cycles to the end of the half, < 0 = unknown) paces normal and
+  // recovering runs (pace_factor).
   double LimitDashPower(const SelfState& self, const PlayerType& type, const ServerParam& sp,
-                        double wanted, RunUrgency urgency) const;
+                        double wanted, RunUrgency urgency, int half_cycles_left = -1) const;
   // The power each of `dashes` dashes in a row can use (<= max_dash_power)
   // and leave stamina above the floor after the last one: a critical run
   // planned ahead, whose every dash must be the one the plan simulated.
@@ -54,10 +76,14 @@ class StaminaPolicy {
   const StaminaOptions& options() const { return options_; }
 
  private:
-  // What comes back next cycle: a dash of this power keeps stamina level.
-  static double Recoverable(const SelfState& self, const PlayerType& type, const ServerParam& sp);
-  // Stamina every dash must leave: the recovery-loss threshold + reserve.
-  double Floor(const ServerParam& sp) const;
+  // Whether the half's capacity is used up (and use_empty_capacity is on).
+  bool CapacityEmpty(const SelfState& self, const ServerParam& sp) const;
+  // What comes back next cycle: a dash of this power keeps stamina level
+  // (with the capacity empty, the extra_stamina a dash gets at stamina 0).
+  double Recoverable(const SelfState& self, const PlayerType& type, const ServerParam& sp) const;
+  // Stamina every dash must leave: the recovery-loss threshold + reserve
+  // (0 with the capacity empty).
+  double Floor(const SelfState& self, const ServerParam& sp) const;
 
   StaminaOptions options_;
 };

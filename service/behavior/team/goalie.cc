@@ -149,9 +149,9 @@ BodyCmd Goalie::Decide(const DecisionContext& ctx, int elapsed, bool teammate_ki
   go.dist_thr = options_.arrive_dist;
   go.omni_dash_dist = 3.0;
   go.back_dash_dist = 5.0;
-  go.max_power =
-      stamina.LimitDashPower(self, ctx.type(), sp, 100.0,
-                             w.ball.pos.x < 0.0 ? RunUrgency::kCritical : RunUrgency::kNormal);
+  go.max_power = stamina.LimitDashPower(
+      self, ctx.type(), sp, 100.0, w.ball.pos.x < 0.0 ? RunUrgency::kCritical : RunUrgency::kNormal,
+      ctx.HalfCyclesLeft());
   if (auto cmd = GoToPoint(ctx.body(), self, spot, go)) return *cmd;
   return SquareToBall(ctx);
 }
