@@ -40,7 +40,7 @@ ABSL_FLAG(std::string, type_priority, "2,3,10,9,11,6,4,5,7,8",
 ABSL_FLAG(
     int, init_timeout_ms, 10000,
     "give up when the server has not accepted the init within this (it waits for a player), ms");
-ABSL_FLAG(bool, late_subs, false,
+ABSL_FLAG(bool, late_subs, true,
           "late in the match, outside play_on, replace the players who have spent the most "
           "stamina this half by fresh ones (up to subs_max)");
 ABSL_FLAG(int, late_sub_min_time, 4500, "the first cycle of a late substitution");

@@ -90,7 +90,7 @@ configMapGenerator:
       - strategies/rules_wing_pass.textproto
       - strategies/rules_wing_run.textproto
       - strategies/rules_wing_switch.textproto
-      - strategies/rules_stamina_empty.textproto
+      - strategies/rules_stamina_floor.textproto
       - strategies/rules_stamina_pace.textproto
       - strategies/rules_s24.textproto
       - strategies/rules_support_near.textproto

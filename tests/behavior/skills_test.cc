@@ -424,12 +424,15 @@ TEST_F(SkillsTest, PlannedRunSharesWhatIsAboveTheFloor) {
     stamina = std::min(sp.stamina_max, stamina + self.recovery * type.stamina_inc_max);
   }
   EXPECT_GE(stamina, floor - 1e-6);
-  // The half's capacity spent: nothing comes back, so nothing is added,
-  // and a normal run at the floor stops.
+  // The half's capacity spent, without use_empty_capacity: nothing comes
+  // back, so nothing is added, and a run at the floor stops.
+  StaminaOptions floor_options;
+  floor_options.use_empty_capacity = false;
+  const StaminaPolicy floor_policy(floor_options);
   self.stamina_capacity = 0.0;
-  EXPECT_NEAR(policy.PlannedRunPower(self, type, sp, 8), 50.0, 1e-9);
+  EXPECT_NEAR(floor_policy.PlannedRunPower(self, type, sp, 8), 50.0, 1e-9);
   self.stamina = floor;
-  EXPECT_DOUBLE_EQ(policy.LimitDashPower(self, type, sp, 100.0, RunUrgency::kCritical), 0.0);
+  EXPECT_DOUBLE_EQ(floor_policy.LimitDashPower(self, type, sp, 100.0, RunUrgency::kCritical), 0.0);
   // Without a capacity (stamina_capacity < 0) the capacity left is ignored.
   ServerParam unlimited = sp;
   unlimited.stamina_capacity = -1.0;
@@ -470,9 +473,11 @@ TEST_F(SkillsTest, AnEmptyCapacitySpendsWhatIsLeftAndPacingSpreadsIt) {
     EXPECT_GE(stamina + type.extra_stamina, p - 1e-9) << i;
     stamina = std::max(0.0, stamina - std::min(p, stamina + type.extra_stamina));
   }
-  // Off (the default), the floor stays and nothing is spent.
+  // Off, the floor stays and nothing is spent.
+  StaminaOptions off;
+  off.use_empty_capacity = false;
   self.stamina = floor;
-  EXPECT_DOUBLE_EQ(StaminaPolicy().LimitDashPower(self, type, sp, 100.0, RunUrgency::kCritical),
+  EXPECT_DOUBLE_EQ(StaminaPolicy(off).LimitDashPower(self, type, sp, 100.0, RunUrgency::kCritical),
                    0.0);
 
   // Pacing: 900 capacity left over 100 cycles is 9 a cycle, below the 45

@@ -44,12 +44,16 @@ struct StaminaOptions {
   // dash may also use the type's extra_stamina (rcssserver limits a dash
   // to stamina + extra_stamina, and a dash at stamina 0 gets that much
   // each cycle). Off, a player whose capacity is empty stands still at the
-  // floor for the rest of the half: session 27, in ctl1's m04 all ten
-  // field players from cycle 5800 (their capacity empty from 2500-2900 in
-  // the first half, 5300-5800 in the second), and over session 26's 110
-  // matches 72 of the 372 goals against came in the last 500 cycles of a
-  // half (33-43 in each other 500), 6 of our 100 (13-24). false = off.
-  bool use_empty_capacity = false;
+  // floor for the rest of the half: session 27, in session 26's ctl1 7.4
+  // of our 10 field players a match used it up in the first half (p50 at
+  // cycle 2770) and 8.6 in the second (p50 at 5790), and over session
+  // 26's 110 matches 72 of the 372 goals against came in the last 500
+  // cycles of a half (33-43 in each other 500), 6 of our 100 (13-24). On
+  // (the default since session 27): se1 8-19 in 10 matches (the old
+  // default 29-63 in 30), with the coach's late substitutions 19-36 in 19
+  // and 3 goals against in the last 500 cycles of a half (24 in the old
+  // default's 30).
+  bool use_empty_capacity = true;
   // Pacing: when > 0, a normal run below tired_share and a recovering walk
   // take no more than pace_factor times what the half has left per cycle
   // ((stamina_capacity + stamina above the floor) / cycles left in the
