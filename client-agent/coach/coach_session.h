@@ -69,7 +69,7 @@ struct CoachOptions {
   int freeform_send_period = 20;
   // Late substitutions of tired players (see above). On since session 27
   // (docs/TEAM.md: with stamina.use_empty_capacity, 3 goals against in
-  // the last 500 cycles of a half in 19 matches, 24 in 30 without both).
+  // the last 500 cycles of a half in 20 matches, 24 in 30 without both).
   bool late_subs = true;
   int late_sub_min_time = 4500;
   double late_sub_spent_share = 0.75;

@@ -50,7 +50,7 @@ struct StaminaOptions {
   // 26's 110 matches 72 of the 372 goals against came in the last 500
   // cycles of a half (33-43 in each other 500), 6 of our 100 (13-24). On
   // (the default since session 27): se1 8-19 in 10 matches (the old
-  // default 29-63 in 30), with the coach's late substitutions 19-36 in 19
+  // default 29-63 in 30), with the coach's late substitutions 20-41 in 20
   // and 3 goals against in the last 500 cycles of a half (24 in the old
   // default's 30).
   bool use_empty_capacity = true;
