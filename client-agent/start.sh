@@ -19,7 +19,7 @@
 #   and stops it (by pid) when the players have ended.
 # - Waits for all players; on SIGINT/SIGTERM it stops every child by pid.
 # - Binaries: $SS2D_BIN_DIR, else ../build/bin relative to this script.
-# - $SS2D_COACH_ARGS: extra ss2d-coach flags (e.g. "--late_subs").
+# - $SS2D_COACH_ARGS: extra ss2d-coach flags (e.g. "--late_subs=false").
 set -u
 
 usage() {

@@ -14,7 +14,7 @@
 #   OUT=logs/match-<time>                   where logs go
 #   FULLSTATE=1                             send our side fullstate (ground truth)
 #   COACH=0                                 play without our online coach (ss2d-coach)
-#   COACH_ARGS="..."                        extra ss2d-coach flags (e.g. --late_subs)
+#   COACH_ARGS="..."                        extra ss2d-coach flags (e.g. --late_subs=false)
 #   AGENT_ARGS="..."                        extra ss2d-agent flags (after --)
 #   BRAIN_ARGS="..."                        extra ss2d-brain flags
 #   WORLD_TRACE=1                           the brain writes its world-model and decision

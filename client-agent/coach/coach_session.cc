@@ -222,7 +222,7 @@ void CoachSession::PlanIfReady() {
     for (int unum = 1; unum <= 11; ++unum) {
       const int type = std::max(0, planned_[static_cast<size_t>(unum)]);
       on_field_types_[static_cast<size_t>(unum)] = type;
-      fatigue_->SetType(unum, type, true);
+      fatigue_->StartPlayer(unum, type);
     }
   }
   std::string plan;
@@ -250,10 +250,10 @@ void CoachSession::SubstituteTired(std::vector<std::string>* out) {
   int best = -1;
   for (size_t id = 1; id < types_.size(); ++id) {
     bool used = false;
-    for (int unum = 1; unum <= 11; ++unum)
-      used = used || on_field_types_[static_cast<size_t>(unum)] == static_cast<int>(id);
-    for (int unum = 1; unum <= 11; ++unum)
-      used = used || planned_[static_cast<size_t>(unum)] == static_cast<int>(id);
+    for (size_t unum = 1; unum <= 11; ++unum) {
+      used = used || on_field_types_[unum] == static_cast<int>(id) ||
+             planned_[unum] == static_cast<int>(id);
+    }
     if (used) continue;
     if (best < 0 || types_[id].real_speed_max > types_[static_cast<size_t>(best)].real_speed_max) {
       best = static_cast<int>(id);
@@ -265,7 +265,7 @@ void CoachSession::SubstituteTired(std::vector<std::string>* out) {
                                     static_cast<int>(fatigue_->Spent(tired)), ") -> type ", best));
   on_field_types_[static_cast<size_t>(tired)] = best;
   late_subbed_[static_cast<size_t>(tired)] = true;
-  fatigue_->SetType(tired, best, true);
+  fatigue_->StartPlayer(tired, best);
   last_late_sub_time_ = time_;
   ++late_subs_sent_;
 }

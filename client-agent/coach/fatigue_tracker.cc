@@ -9,11 +9,11 @@ FatigueTracker::FatigueTracker(std::vector<PlayerType> types, const ServerParam&
                                double noise_power)
     : types_(std::move(types)), sp_(sp), noise_power_(noise_power) {}
 
-void FatigueTracker::SetType(int unum, int type_id, bool fresh) {
+void FatigueTracker::StartPlayer(int unum, int type_id) {
   if (unum < 1 || unum > 11) return;
   Track& t = tracks_[static_cast<size_t>(unum)];
   t.type_id = type_id;
-  if (fresh) t.spent = 0.0;
+  t.spent = 0.0;
   t.last_time = -1;
 }
 

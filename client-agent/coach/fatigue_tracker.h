@@ -29,9 +29,9 @@ class FatigueTracker {
  public:
   FatigueTracker(std::vector<PlayerType> types, const ServerParam& sp, double noise_power = 10.0);
 
-  // Our player `unum` (1..11) plays type `type_id` from now on; a new
-  // player (a substitution) starts fresh.
-  void SetType(int unum, int type_id, bool fresh);
+  // Our player `unum` (1..11) is a new player of type `type_id` (the
+  // kick-off's, or a substitute): he has spent nothing yet.
+  void StartPlayer(int unum, int type_id);
   // Our player's velocity as see_global gives it at `time`; `moved_by_rules`
   // when the play mode may have placed him (not play_on).
   void Observe(int time, int unum, const Vector2D& vel, bool moved_by_rules);

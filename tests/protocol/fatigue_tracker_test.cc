@@ -22,7 +22,7 @@ class FatigueTrackerTest : public ::testing::Test {
 
 TEST_F(FatigueTrackerTest, SumsTheDashesThatExplainTheVelocityAndResetsEachHalf) {
   FatigueTracker tracker(types_, sp_);
-  tracker.SetType(9, 1, true);
+  tracker.StartPlayer(9, 1);
   const PlayerType& type = types_[1];
   // rcssserver: vel += power * dash_power_rate * effort (in the dash
   // direction); pos += vel; vel *= decay. see_global shows the decayed vel.
@@ -56,7 +56,7 @@ TEST_F(FatigueTrackerTest, SumsTheDashesThatExplainTheVelocityAndResetsEachHalf)
   tracker.Observe(3002, 9, Vector2D(30.0 * type.dash_power_rate * type.player_decay, 0.0), false);
   EXPECT_NEAR(tracker.Spent(9), 30.0, 1e-6);
   // A substitute starts fresh; unknown players have spent nothing.
-  tracker.SetType(9, 1, true);
+  tracker.StartPlayer(9, 1);
   EXPECT_DOUBLE_EQ(tracker.Spent(9), 0.0);
   EXPECT_DOUBLE_EQ(tracker.Spent(0), 0.0);
   EXPECT_DOUBLE_EQ(tracker.Spent(12), 0.0);
