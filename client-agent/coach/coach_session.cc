@@ -214,10 +214,11 @@ void CoachSession::PlanIfReady() {
   if (pp.has_pt_max()) assigner.pt_max = static_cast<int>(pp.pt_max());
   planned_ = AssignPlayerTypes(match->types, assigner);
   planned_ready_ = true;
-  if (options_.late_subs) {
+  // Without a stamina_capacity (< 0) nothing runs out: no late substitutions.
+  if (options_.late_subs && match->server.stamina_capacity >= 0.0) {
     types_ = match->types;
     fatigue_ = std::make_unique<FatigueTracker>(match->types, match->server);
-    half_stamina_ = std::max(0.0, match->server.stamina_capacity) + match->server.stamina_max;
+    half_stamina_ = match->server.stamina_capacity + match->server.stamina_max;
     if (pp.has_subs_max()) subs_max_ = static_cast<int>(pp.subs_max());
     for (int unum = 1; unum <= 11; ++unum) {
       const int type = std::max(0, planned_[static_cast<size_t>(unum)]);

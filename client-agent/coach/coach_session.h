@@ -26,7 +26,8 @@
 //    of what the half gives (stamina_capacity + stamina_max), by a fresh
 //    player of the fastest type not on the field, one a cycle, up to
 //    subs_max: a player whose capacity is empty recovers nothing for the
-//    rest of the half, and a substitute starts with all of it;
+//    rest of the half, and a substitute starts with all of it (none when
+//    the server sets no stamina_capacity);
 //  - it is finished at the first (think) after the referee's time_over
 //    (answered: the server waits for that (done) too).
 // A message it cannot parse is counted and logged, never fatal.
