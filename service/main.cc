@@ -38,6 +38,16 @@ ABSL_FLAG(absl::Duration, max_decision_time, absl::Milliseconds(100),
 ABSL_FLAG(std::string, world_trace, "",
           "if set, an existing directory: each session writes <team>_<unum>.jsonl there, one "
           "world-model estimate per decision in server global coordinates");
+ABSL_FLAG(double, player_role_pull, ss2d::PlayerTracker::Options{}.role_pull,
+          "perception: share of the way a long-unseen named player moves each step "
+          "toward where his learned role puts him (PlayerTracker::Options::role_pull; 0 = off)");
+ABSL_FLAG(int, player_role_pull_after, ss2d::PlayerTracker::Options{}.role_pull_after,
+          "perception: cycles unseen before --player_role_pull applies "
+          "(PlayerTracker::Options::role_pull_after)");
+ABSL_FLAG(
+    double, player_role_name_gate, ss2d::PlayerTracker::Options{}.role_name_gate,
+    "perception: an unnumbered player seen within this many metres of an untracked "
+    "player's learned role takes his number (PlayerTracker::Options::role_name_gate; 0 = off)");
 ABSL_FLAG(int, player_sustain_vel_cycles, ss2d::PlayerTracker::Options{}.sustain_vel_cycles,
           "perception: cycles an unseen player is taken to dash on at its last seen velocity "
           "(PlayerTracker::Options::sustain_vel_cycles; 0 = its velocity decays at once)");
@@ -63,7 +73,8 @@ ABSL_FLAG(absl::Duration, strategy_poll, absl::Seconds(2),
           "how often --strategy_dir is checked for changed files; 0: only on ReloadStrategies");
 ABSL_FLAG(
     std::string, decide_on_truth, "",
-    "research ablation: the parts (self, ball, teammates, opponents, opponent_types or all) of "
+    "research ablation: the parts (self, ball, teammates, opponents, opponent_types, "
+    "tracked_teammates, tracked_opponents or all) of "
     "the server's fullstate that perception-mode sessions decide on instead of their estimate; "
     "needs server::fullstate_l/_r on and proxies without --fullstate");
 ABSL_FLAG(bool, health, true, "serve grpc.health.v1.Health");
@@ -130,6 +141,21 @@ int main(int argc, char** argv) {
   ss2d::PerceptionWorldModel::Options perception;
   perception.decide_on_truth = *truth;
   perception.players.sustain_vel_cycles = absl::GetFlag(FLAGS_player_sustain_vel_cycles);
+  perception.players.role_pull = absl::GetFlag(FLAGS_player_role_pull);
+  if (!(perception.players.role_pull >= 0.0 && perception.players.role_pull <= 1.0)) {
+    std::fprintf(stderr, "ss2d-brain: --player_role_pull must be in [0, 1]\n");
+    return 1;
+  }
+  perception.players.role_pull_after = absl::GetFlag(FLAGS_player_role_pull_after);
+  if (perception.players.role_pull_after < 0) {
+    std::fprintf(stderr, "ss2d-brain: --player_role_pull_after must be >= 0\n");
+    return 1;
+  }
+  perception.players.role_name_gate = absl::GetFlag(FLAGS_player_role_name_gate);
+  if (!(perception.players.role_name_gate >= 0.0)) {
+    std::fprintf(stderr, "ss2d-brain: --player_role_name_gate must be >= 0\n");
+    return 1;
+  }
   if (perception.players.sustain_vel_cycles < 0) {
     std::fprintf(stderr, "ss2d-brain: --player_sustain_vel_cycles must be >= 0\n");
     return 1;

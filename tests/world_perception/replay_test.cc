@@ -182,6 +182,62 @@ TEST(TruthPartsTest, OpponentTypesComeByUnumOrFromTheNearestTrueOpponent) {
   EXPECT_EQ(est.opponents[0].type_id, 0);
 }
 
+TEST(TruthPartsTest, TrackedPlayersTakeTheirTruePlacesButTheSetStaysTheEstimates) {
+  WorldState truth;
+  truth.cycle = 3;
+  PlayerState mate;
+  mate.unum = 7;
+  mate.pos = Vector2D(5.0, 5.0);
+  mate.vel = Vector2D(0.5, 0.0);
+  PlayerState mate8 = mate;
+  mate8.unum = 8;
+  mate8.pos = Vector2D(-20.0, 0.0);
+  truth.teammates = {mate, mate8};
+  PlayerState opp;
+  opp.unum = 4;
+  opp.pos = Vector2D(10.0, 0.0);
+  PlayerState opp9 = opp;
+  opp9.unum = 9;
+  opp9.pos = Vector2D(30.0, 10.0);
+  truth.opponents = {opp, opp9};
+  WorldState est;
+  est.cycle = 3;
+  PlayerState stale_mate;  // #7, 6 m off and unseen for 12 cycles
+  stale_mate.unum = 7;
+  stale_mate.pos = Vector2D(1.0, 1.0);
+  stale_mate.pos_count = 12;
+  est.teammates = {stale_mate};  // #8 is not in the picture
+  PlayerState anonymous;         // no unum, 2 m from #9
+  anonymous.pos = Vector2D(30.0, 12.0);
+  anonymous.pos_count = 4;
+  PlayerState ghost;  // nobody within 3 m
+  ghost.pos = Vector2D(-40.0, 0.0);
+  est.opponents = {anonymous, ghost};
+  TruthParts parts;
+  parts.tracked_teammates = parts.tracked_opponents = true;
+  ASSERT_TRUE(SubstituteTruth(truth, parts, est));
+  ASSERT_EQ(est.teammates.size(), 1u);
+  EXPECT_EQ(est.teammates[0].pos.x, 5.0);
+  EXPECT_EQ(est.teammates[0].vel.x, 0.5);
+  EXPECT_EQ(est.teammates[0].pos_count, 12);
+  ASSERT_EQ(est.opponents.size(), 2u);
+  EXPECT_EQ(est.opponents[0].pos.y, 10.0);
+  EXPECT_EQ(est.opponents[0].unum, 0);
+  EXPECT_EQ(est.opponents[0].pos_count, 4);
+  EXPECT_EQ(est.opponents[1].pos.x, -40.0);
+  EXPECT_EQ(parts.ToString(), "tracked_teammates,tracked_opponents");
+  // Parsed by name; teammates wins over tracked_teammates.
+  absl::StatusOr<TruthParts> parsed =
+      ParseTruthParts("tracked_opponents,teammates,tracked_teammates");
+  ASSERT_TRUE(parsed.ok());
+  EXPECT_TRUE(parsed->tracked_opponents && parsed->tracked_teammates && parsed->teammates);
+  WorldState est2;
+  est2.cycle = 3;
+  est2.teammates = {stale_mate};
+  ASSERT_TRUE(SubstituteTruth(truth, *parsed, est2));
+  EXPECT_EQ(est2.teammates.size(), 2u);
+}
+
 TEST(TruthPartsTest, ParsesNamesAndRejectsUnknownOnes) {
   absl::StatusOr<TruthParts> none = ParseTruthParts("");
   ASSERT_TRUE(none.ok());

@@ -300,6 +300,102 @@ TEST_F(PlayerTrackerTest, UnseenRunnerDashesOnForTheSustainCycles) {
   EXPECT_DOUBLE_EQ(sustained.opponents()[0].pos.x, x);
 }
 
+TEST_F(PlayerTrackerTest, AnUnnumberedPlayerTakesTheNumberOfTheRoleHeStandsIn) {
+  // Opponents 5 and 8 are learned at (12 + 0.15 ball.x, -+6); then, with
+  // both out of the picture, a player seen without a number near #5's
+  // role is named 5 -- unless the next role is too close to tell apart.
+  auto learned = [&](double margin) {
+    PlayerTracker::Options options;
+    options.role_name_gate = 4.0;
+    options.role_name_margin = margin;
+    PlayerTracker tracker(options);
+    tracker.Reset("Us", 4);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> bx(-40.0, 40.0);
+    for (int i = 0; i < 150; ++i) {
+      const Vector2D ball(bx(rng), 0.0);
+      brain::v1::See see;
+      synth_.AddPlayer(me_, {{12.0 + 0.15 * ball.x, -6.0}, {}}, "Them", 5, true, 0, &see);
+      synth_.AddPlayer(me_, {{12.0 + 0.15 * ball.x, 6.0}, {}}, "Them", 8, true, 0, &see);
+      tracker.OnSee(see, me_.pos, 0.0, {}, 120.0, sp_);
+      tracker.LearnRoles(ball);
+    }
+    // An empty see: both tracks are dropped (in the cone, not there).
+    tracker.OnSee(brain::v1::See(), me_.pos, 0.0, {}, 120.0, sp_);
+    EXPECT_TRUE(tracker.opponents().empty());
+    return tracker;
+  };
+  const Vector2D ball(0.0, 0.0);
+  brain::v1::See anon;
+  synth_.AddPlayer(me_, {{13.0, -5.0}, {}}, "Them", 0, false, 0, &anon);
+
+  PlayerTracker named = learned(3.0);
+  PlayerTracker no_ball = named;
+  named.OnSee(anon, me_.pos, 0.0, {}, 120.0, sp_, &ball);
+  const PlayerState* five = Find(named.opponents(), 5);
+  ASSERT_NE(five, nullptr);
+  EXPECT_NEAR(five->pos.y, -5.0, 0.5);
+  // Without the ball (outside play) he stays anonymous.
+  no_ball.OnSee(anon, me_.pos, 0.0, {}, 120.0, sp_, nullptr);
+  EXPECT_EQ(Find(no_ball.opponents(), 5), nullptr);
+  EXPECT_NE(Find(no_ball.opponents(), 0), nullptr);
+  // #8's role is 11 m from him, #5's 1.4 m: not 15 m farther.
+  PlayerTracker strict = learned(15.0);
+  strict.OnSee(anon, me_.pos, 0.0, {}, 120.0, sp_, &ball);
+  EXPECT_EQ(Find(strict.opponents(), 5), nullptr);
+  EXPECT_NE(Find(strict.opponents(), 0), nullptr);
+}
+
+TEST_F(PlayerTrackerTest, LongUnseenPlayerIsDrawnTowardHisLearnedRole) {
+  // Opponent 5 stands at (12 + 0.15 ball.x, 0.05 ball.y): seen 200 times with
+  // the ball here and there, his role is learned.
+  PlayerTracker::Options options;
+  options.role_pull = 0.1;
+  options.role_pull_after = 5;
+  PlayerTracker pulled(options);
+  options.role_pull = 0.0;
+  PlayerTracker plain(options);
+  auto role = [](const Vector2D& ball) { return Vector2D(12.0 + 0.15 * ball.x, 0.05 * ball.y); };
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> bx(-40.0, 40.0), by(-30.0, 30.0);
+  for (PlayerTracker* t : {&pulled, &plain}) {
+    t->Reset("Us", 4);
+    for (int i = 0; i < 200; ++i) {
+      const Vector2D ball = i + 1 < 200 ? Vector2D(bx(rng), by(rng)) : Vector2D(0.0, 0.0);
+      brain::v1::See see;
+      synth_.AddPlayer(me_, {role(ball), {}}, "Them", 5, true, 0, &see);
+      t->OnSee(see, me_.pos, 0.0, {}, 120.0, sp_);
+      t->LearnRoles(ball);
+      t->Predict(sp_, true, &ball);
+    }
+    ASSERT_EQ(t->opponents().size(), 1u);
+    EXPECT_EQ(t->roles(1).samples(5), 200);
+    EXPECT_EQ(t->roles(0).samples(5), 0);
+  }
+  // Last seen with the ball at the centre, near (12, 0); the ball goes to
+  // (40, 0) and he is not seen again: the pulled track goes toward (18, 0)
+  // after role_pull_after cycles, the plain one stays.
+  const Vector2D ball(40.0, 0.0);
+  for (int i = 0; i < 40; ++i) {
+    pulled.Predict(sp_, true, &ball);
+    plain.Predict(sp_, true, &ball);
+  }
+  EXPECT_LT(pulled.opponents()[0].pos.Dist(role(ball)), 1.0);
+  EXPECT_LT(plain.opponents()[0].pos.Dist(role(Vector2D(0.0, 0.0))), 1.0);
+  EXPECT_GT(pulled.opponents()[0].pos_count, 30);
+  // Without a ball (outside play) nobody is pulled.
+  const Vector2D before = plain.opponents()[0].pos;
+  options.role_pull = 0.1;
+  PlayerTracker no_ball(options);
+  no_ball.Reset("Us", 4);
+  brain::v1::See see;
+  synth_.AddPlayer(me_, {before, {}}, "Them", 5, true, 0, &see);
+  no_ball.OnSee(see, me_.pos, 0.0, {}, 120.0, sp_);
+  no_ball.LearnRoles(Vector2D(0.0, 0.0));
+  for (int i = 0; i < 40; ++i) no_ball.Predict(sp_, true, nullptr);
+  EXPECT_LT(no_ball.opponents()[0].pos.Dist(before), 0.5);
+}
+
 TEST_F(PlayerTrackerTest, HeardTeammatesUpdateTheirTrackButNeverSelf) {
   brain::v1::See s1;
   synth_.AddPlayer(me_, {{10, 0}, {}}, "Us", 7, true, 0, &s1);

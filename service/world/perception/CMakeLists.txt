@@ -4,6 +4,7 @@
 #   self_localizer          position and face from one see
 #   self_model              own state: sense_body, dead reckoning
 #   ball_tracker            ball from (b), say messages and prediction
+#   role_model              a team's positions as a function of the ball, learned
 #   player_tracker          teammates/opponents tracks and matching
 #   say_codec               our compact say messages (<= 10 chars)
 #   truth_substitution      research ablation: decide on parts of the ground truth
@@ -16,6 +17,7 @@ ss2d_library(ss2d_perception
     self_model.cc
     ball_tracker.cc
     log_quantizer.cc
+    role_model.cc
     player_tracker.cc
     say_codec.cc
     truth_substitution.cc

@@ -13,6 +13,10 @@
 namespace ss2d {
 namespace {
 
+// The ball counts as known, for the players' roles, when seen (or heard)
+// within this many cycles.
+constexpr int kRoleBallMaxCount = 3;
+
 Side SideFromProto(brain::v1::Side s) {
   switch (s) {
     case brain::v1::SIDE_LEFT:
@@ -159,7 +163,11 @@ void PerceptionWorldModel::OnSenseBody(const brain::v1::SenseBody& sb) {
 
   const bool mv = moving();
   ball_.Predict(params_.server, mv);
-  players_.Predict(params_.server, mv);
+  // Long-unseen players are drawn toward their roles in play, with the
+  // ball known (PlayerTracker::Options::role_pull).
+  const BallState& ball = ball_.state();
+  const bool in_play = state_.play_mode.IsPlayOn() && ball.pos_count <= kRoleBallMaxCount;
+  players_.Predict(params_.server, mv, in_play ? &ball.pos : nullptr);
   self_.OnSenseBody(sb, self_type(), params_.server, mv);
   if (mv && sb.collision_ball() && self_.state().localized) {
     ball_.OnCollision(self_.state().pos, self_type().player_size + params_.server.ball_size);
@@ -182,7 +190,10 @@ void PerceptionWorldModel::OnSee(const brain::v1::See& see) {
   // the face); at the observer when the focus distance is 0.
   const Vector2D focus = me.pos + Vector2D::Polar(me.focus_dist, face + me.focus_dir);
   if (see.ball_seen()) ball_.OnSee(see.ball(), me.pos, face, me.vel, params_.server, focus);
-  players_.OnSee(see, me.pos, face, me.vel, view_angle_, params_.server);
+  const bool in_play = state_.play_mode.IsPlayOn() && ball_.state().pos_count <= kRoleBallMaxCount;
+  players_.OnSee(see, me.pos, face, me.vel, view_angle_, params_.server,
+                 in_play ? &ball_.state().pos : nullptr);
+  if (in_play) players_.LearnRoles(ball_.state().pos);
 }
 
 void PerceptionWorldModel::OnHear(const brain::v1::Hear& hear) {

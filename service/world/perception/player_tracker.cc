@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 
 #include "service/geom/angle.h"
 
@@ -26,12 +27,14 @@ void PlayerTracker::Reset(std::string_view our_team, int our_unum) {
     tracks_[t].reserve(kCapacity);
     matched_[t].clear();
     matched_[t].reserve(kCapacity);
+    roles_[t].Reset();
   }
 }
 
-void PlayerTracker::Predict(const ServerParam& sp, bool moving) {
-  for (auto& team : tracks_) {
-    for (PlayerState& p : team) {
+void PlayerTracker::Predict(const ServerParam& sp, bool moving, const Vector2D* role_ball) {
+  const bool pull = moving && role_ball != nullptr && options_.role_pull > 0.0;
+  for (int t = 0; t < 2; ++t) {
+    for (PlayerState& p : tracks_[t]) {
       if (!moving) {
         p.vel = Vector2D();
       } else if (p.vel_count < options_.sustain_vel_cycles && sp.player_decay > 0.0) {
@@ -43,9 +46,25 @@ void PlayerTracker::Predict(const ServerParam& sp, bool moving) {
         p.pos += p.vel;
         p.vel *= sp.player_decay;
       }
+      if (pull && p.unum > 0 && p.pos_count >= options_.role_pull_after) {
+        if (std::optional<Vector2D> role = roles_[t].Predict(p.unum, *role_ball)) {
+          Vector2D step = (*role - p.pos) * options_.role_pull;
+          const double len = step.Length();
+          if (len > options_.role_pull_max_step) step *= options_.role_pull_max_step / len;
+          p.pos += step;
+        }
+      }
       if (p.pos_count < 1000) ++p.pos_count;
       if (p.vel_count < 1000) ++p.vel_count;
       if (p.body_count < 1000) ++p.body_count;
+    }
+  }
+}
+
+void PlayerTracker::LearnRoles(const Vector2D& ball) {
+  for (int t = 0; t < 2; ++t) {
+    for (const PlayerState& p : tracks_[t]) {
+      if (p.pos_count == 0 && p.unum > 0) roles_[t].Add(p.unum, ball, p.pos);
     }
   }
 }
@@ -128,8 +147,41 @@ void PlayerTracker::OnHeard(int team, int unum, const Vector2D& pos, int age) {
   t.vel_count = 1000;
 }
 
+void PlayerTracker::NameByRoles(const Vector2D& ball) {
+  for (int t = 0; t < 2; ++t) {
+    auto& tracks = tracks_[t];
+    for (PlayerState& tr : tracks) {
+      if (tr.unum != 0 || tr.pos_count != 0) continue;
+      int best = 0;
+      double best_d = 0.0, second_d = 0.0;
+      for (int unum = 1; unum <= 11; ++unum) {
+        if (t == 0 && unum == our_unum_) continue;
+        bool tracked = false;
+        for (const PlayerState& o : tracks) tracked = tracked || o.unum == unum;
+        if (tracked) continue;
+        const std::optional<Vector2D> role = roles_[t].Predict(unum, ball);
+        if (!role) continue;
+        const double d = role->Dist(tr.pos);
+        if (best == 0 || d < best_d) {
+          second_d = best_d;
+          best_d = d;
+          if (best == 0) second_d = 1e9;
+          best = unum;
+        } else if (d < second_d) {
+          second_d = d;
+        }
+      }
+      if (best > 0 && best_d <= options_.role_name_gate &&
+          second_d >= best_d + options_.role_name_margin) {
+        tr.unum = best;
+      }
+    }
+  }
+}
+
 void PlayerTracker::OnSee(const brain::v1::See& see, const Vector2D& self_pos, double face,
-                          const Vector2D& self_vel, double view_angle, const ServerParam& sp) {
+                          const Vector2D& self_vel, double view_angle, const ServerParam& sp,
+                          const Vector2D* role_ball) {
   for (int t = 0; t < 2; ++t) matched_[t].assign(tracks_[t].size(), 0);
 
   auto team_of = [&](const brain::v1::SeenPlayer& p) -> int {
@@ -197,6 +249,8 @@ void PlayerTracker::OnSee(const brain::v1::See& see, const Vector2D& self_pos, d
       }
     }
   }
+
+  if (role_ball != nullptr && options_.role_name_gate > 0.0) NameByRoles(*role_ball);
 
   // Drop stale tracks and tracks the see should have shown.
   const double half_view = view_angle * 0.5;

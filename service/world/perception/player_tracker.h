@@ -13,7 +13,9 @@
 //  3. An observation without a team updates the nearest track of either
 //     team within the gate, else is ignored (v18 always names the team).
 // Tracks are predicted each step (a seen velocity is kept for
-// sustain_vel_cycles, then decays with player_decay), and dropped when
+// sustain_vel_cycles, then decays with player_decay; with role_pull set, a
+// named player unseen for role_pull_after cycles is also drawn toward where
+// his role puts him, RoleModel, learned from this match's sees), and dropped when
 // stale (pos_count over max_count_*) or when the see covered their predicted
 // position (inside the view cone with a margin for their uncertainty, or
 // within visible_distance) and nobody matched them. A team keeps at most 11
@@ -30,6 +32,7 @@
 #include <vector>
 
 #include "service/params/server_param.h"
+#include "service/world/perception/role_model.h"
 #include "service/world/world_state.h"
 #include "ss2d/brain/v1/sensors.pb.h"
 
@@ -63,21 +66,54 @@ class PlayerTracker {
     // not separable: 3.80 and 5.40 a match in two runs of 10, against 5.10
     // without it: docs/TEAM.md "Session 10".)
     int sustain_vel_cycles = 10;
+    // Role pull: a named player unseen for role_pull_after cycles or more
+    // moves each step role_pull of the way (at most role_pull_max_step
+    // metres) toward where his role (RoleModel, per team, learned by
+    // LearnRoles) puts him with the ball where Predict is told it is.
+    // 0 = off. (Session 28, replaying a recorded match against its .rcg:
+    // the players unseen for 10+ cycles 2.9-3.5 m off (p50, opponents;
+    // p90 7.4-8.1) instead of 5.1-6.3 (p90 12-15), teammates 3.8-4.2
+    // instead of 4.5-6.0; in matches against helios-base the goal
+    // difference within the noise: docs/TEAM.md "Session 28".)
+    double role_pull = 0.1;
+    int role_pull_after = 5;
+    double role_pull_max_step = 0.8;
+    // Role naming: a track seen without a number this see takes the number
+    // of the untracked player of its team whose role (with the ball where
+    // OnSee is told it is) is nearest, when that is within role_name_gate
+    // metres and the next such player's role is role_name_margin metres
+    // farther. 0 = off.
+    double role_name_gate = 0.0;
+    double role_name_margin = 3.0;
+    RoleModel::Options roles;
   };
 
   PlayerTracker() : PlayerTracker(Options{}) {}
-  explicit PlayerTracker(const Options& options) : options_(options) {}
+  explicit PlayerTracker(const Options& options)
+      : options_(options), roles_{RoleModel(options.roles), RoleModel(options.roles)} {}
 
   // `our_team`: the hello's team name; `our_unum`: self (never tracked).
   void Reset(std::string_view our_team, int our_unum);
 
-  // One simulation step without observation.
-  void Predict(const ServerParam& sp, bool moving);
+  // One simulation step without observation. With `role_ball` (where we
+  // think the ball is; null outside play or when unknown) and
+  // Options::role_pull set, long-unseen named players are drawn toward
+  // their roles.
+  void Predict(const ServerParam& sp, bool moving, const Vector2D* role_ball = nullptr);
+
+  // Adds every player seen in the last see (pos_count 0, numbered) to his
+  // team's RoleModel with the ball at `ball`. Call after OnSee, in play
+  // and with the ball known.
+  void LearnRoles(const Vector2D& ball);
+  // [0] our team's roles, [1] theirs.
+  const RoleModel& roles(int team) const { return roles_[team]; }
 
   // `self_pos`, `face`, `self_vel` in our frame; `view_angle` the full view
-  // cone width in degrees (60 / 120 / 180).
+  // cone width in degrees (60 / 120 / 180); `role_ball` as for Predict
+  // (for Options::role_name_gate).
   void OnSee(const brain::v1::See& see, const Vector2D& self_pos, double face,
-             const Vector2D& self_vel, double view_angle, const ServerParam& sp);
+             const Vector2D& self_vel, double view_angle, const ServerParam& sp,
+             const Vector2D* role_ball = nullptr);
 
   // A teammate's say: opponent `unum` was at `pos` (our frame) `age` cycles
   // ago (1: seen at the sender's last decision). Updates that opponent's
@@ -95,6 +131,8 @@ class PlayerTracker {
 
  private:
   void OnHeard(int team, int unum, const Vector2D& pos, int age);
+  // Options::role_name_gate for the anonymous tracks seen this see.
+  void NameByRoles(const Vector2D& ball);
   // Index of the best unmatched track of `team` for `pos`, or -1.
   int Nearest(int team, const Vector2D& pos, double dist, bool only_anonymous) const;
   void Apply(PlayerState& track, const brain::v1::SeenPlayer& p, const Vector2D& pos, double face,
@@ -106,6 +144,7 @@ class PlayerTracker {
   // [0] teammates, [1] opponents; matched_ parallels them.
   std::vector<PlayerState> tracks_[2];
   std::vector<char> matched_[2];
+  RoleModel roles_[2];
 };
 
 }  // namespace ss2d

@@ -10,10 +10,10 @@
 namespace ss2d {
 namespace {
 
-// The true opponent an estimated one stands for: the same unum when it is
+// The true player an estimated one stands for: the same unum when it is
 // known, else the nearest within 3 m; nullptr when there is none.
-const PlayerState* TrueOpponentOf(const PlayerState& estimated,
-                                  const std::vector<PlayerState>& truth) {
+const PlayerState* TruePlayerOf(const PlayerState& estimated,
+                                const std::vector<PlayerState>& truth) {
   const PlayerState* best = nullptr;
   double best_dist = 3.0;
   for (const PlayerState& t : truth) {
@@ -39,6 +39,8 @@ std::string TruthParts::ToString() const {
   if (teammates) names.push_back("teammates");
   if (opponents) names.push_back("opponents");
   if (opponent_types) names.push_back("opponent_types");
+  if (tracked_teammates) names.push_back("tracked_teammates");
+  if (tracked_opponents) names.push_back("tracked_opponents");
   return absl::StrJoin(names, ",");
 }
 
@@ -60,10 +62,15 @@ absl::StatusOr<TruthParts> ParseTruthParts(std::string_view text) {
       parts.opponents = true;
     } else if (name == "opponent_types") {
       parts.opponent_types = true;
+    } else if (name == "tracked_teammates") {
+      parts.tracked_teammates = true;
+    } else if (name == "tracked_opponents") {
+      parts.tracked_opponents = true;
     } else {
-      return absl::InvalidArgumentError(
-          absl::StrCat("truth part '", name,
-                       "': expected self, ball, teammates, opponents, opponent_types or all"));
+      return absl::InvalidArgumentError(absl::StrCat(
+          "truth part '", name,
+          "': expected self, ball, teammates, opponents, opponent_types, tracked_teammates, "
+          "tracked_opponents or all"));
     }
   }
   return parts;
@@ -80,14 +87,31 @@ bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldStat
     state.self.localized = true;
   }
   if (parts.ball) state.ball = truth.ball;
-  if (parts.teammates) state.teammates = truth.teammates;
+  auto true_places = [](const std::vector<PlayerState>& true_players,
+                        std::vector<PlayerState>& players) {
+    for (PlayerState& p : players) {
+      if (const PlayerState* t = TruePlayerOf(p, true_players)) {
+        p.pos = t->pos;
+        p.vel = t->vel;
+        p.body = t->body;
+      }
+    }
+  };
+  if (parts.teammates) {
+    state.teammates = truth.teammates;
+  } else if (parts.tracked_teammates) {
+    true_places(truth.teammates, state.teammates);
+  }
   if (parts.opponents) {
     state.opponents = truth.opponents;
-  } else if (parts.opponent_types) {
-    for (PlayerState& o : state.opponents) {
-      if (const PlayerState* t = TrueOpponentOf(o, truth.opponents)) {
-        o.type_id = t->type_id;
-        o.goalie = t->goalie;
+  } else {
+    if (parts.tracked_opponents) true_places(truth.opponents, state.opponents);
+    if (parts.opponent_types) {
+      for (PlayerState& o : state.opponents) {
+        if (const PlayerState* t = TruePlayerOf(o, truth.opponents)) {
+          o.type_id = t->type_id;
+          o.goalie = t->goalie;
+        }
       }
     }
   }

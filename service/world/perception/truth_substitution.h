@@ -15,6 +15,12 @@
 //              estimated opponent: by uniform number, else from the nearest
 //              true opponent within 3 m (a player never learns them from
 //              the server; helios-base's coach tells its players)
+//   tracked_teammates, tracked_opponents  only the players in the
+//              estimate, each given the true position, velocity and body of
+//              the player it stands for (found as for opponent_types):
+//              who is in the picture, the numbers and the pos_counts stay
+//              the estimate's; one nobody stands for is left as it is. With
+//              teammates / opponents the part is not used.
 // The offside and defense lines are then computed from the substituted state.
 // The substitution happens only when the truth is of the same cycle as the
 // estimate; otherwise the estimate is left alone.
@@ -38,8 +44,13 @@ struct TruthParts {
   bool teammates = false;
   bool opponents = false;
   bool opponent_types = false;
+  bool tracked_teammates = false;
+  bool tracked_opponents = false;
 
-  bool any() const { return self || ball || teammates || opponents || opponent_types; }
+  bool any() const {
+    return self || ball || teammates || opponents || opponent_types || tracked_teammates ||
+           tracked_opponents;
+  }
   // The parts as ParseTruthParts reads them ("" when none).
   std::string ToString() const;
 };
