@@ -238,6 +238,48 @@ TEST(TruthPartsTest, TrackedPlayersTakeTheirTruePlacesButTheSetStaysTheEstimates
   EXPECT_EQ(est2.teammates.size(), 2u);
 }
 
+TEST(TruthPartsTest, MissingPlayersAreAddedFromTheTruthBesideTheEstimates) {
+  WorldState truth;
+  truth.cycle = 3;
+  PlayerState t7;
+  t7.unum = 7;
+  t7.pos = Vector2D(5.0, 5.0);
+  PlayerState t8 = t7;
+  t8.unum = 8;
+  t8.pos = Vector2D(-20.0, 0.0);
+  truth.teammates = {t7, t8};
+  PlayerState o4;
+  o4.unum = 4;
+  o4.pos = Vector2D(10.0, 0.0);
+  PlayerState o9 = o4;
+  o9.unum = 9;
+  o9.pos = Vector2D(30.0, 10.0);
+  truth.opponents = {o4, o9};
+  WorldState est;
+  est.cycle = 3;
+  PlayerState e7;  // #7, off and stale: kept as it is
+  e7.unum = 7;
+  e7.pos = Vector2D(1.0, 1.0);
+  e7.pos_count = 12;
+  est.teammates = {e7};
+  PlayerState anonymous;  // 2 m from #9: stands for him
+  anonymous.pos = Vector2D(30.0, 12.0);
+  est.opponents = {anonymous};
+  TruthParts parts;
+  parts.missing_teammates = parts.missing_opponents = true;
+  ASSERT_TRUE(SubstituteTruth(truth, parts, est));
+  ASSERT_EQ(est.teammates.size(), 2u);
+  EXPECT_EQ(est.teammates[0].pos.x, 1.0);
+  EXPECT_EQ(est.teammates[0].pos_count, 12);
+  EXPECT_EQ(est.teammates[1].unum, 8);
+  EXPECT_EQ(est.teammates[1].pos_count, 0);
+  ASSERT_EQ(est.opponents.size(), 2u);
+  EXPECT_EQ(est.opponents[0].pos.y, 12.0);
+  EXPECT_EQ(est.opponents[1].unum, 4);
+  EXPECT_EQ(parts.ToString(), "missing_teammates,missing_opponents");
+  EXPECT_TRUE(ParseTruthParts("missing_opponents")->missing_opponents);
+}
+
 TEST(TruthPartsTest, ParsesNamesAndRejectsUnknownOnes) {
   absl::StatusOr<TruthParts> none = ParseTruthParts("");
   ASSERT_TRUE(none.ok());

@@ -41,6 +41,8 @@ std::string TruthParts::ToString() const {
   if (opponent_types) names.push_back("opponent_types");
   if (tracked_teammates) names.push_back("tracked_teammates");
   if (tracked_opponents) names.push_back("tracked_opponents");
+  if (missing_teammates) names.push_back("missing_teammates");
+  if (missing_opponents) names.push_back("missing_opponents");
   return absl::StrJoin(names, ",");
 }
 
@@ -66,11 +68,15 @@ absl::StatusOr<TruthParts> ParseTruthParts(std::string_view text) {
       parts.tracked_teammates = true;
     } else if (name == "tracked_opponents") {
       parts.tracked_opponents = true;
+    } else if (name == "missing_teammates") {
+      parts.missing_teammates = true;
+    } else if (name == "missing_opponents") {
+      parts.missing_opponents = true;
     } else {
       return absl::InvalidArgumentError(absl::StrCat(
           "truth part '", name,
           "': expected self, ball, teammates, opponents, opponent_types, tracked_teammates, "
-          "tracked_opponents or all"));
+          "tracked_opponents, missing_teammates, missing_opponents or all"));
     }
   }
   return parts;
@@ -97,15 +103,34 @@ bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldStat
       }
     }
   };
+  // The true players nobody in the estimate stands for (the estimated
+  // players matched first).
+  auto add_missing = [](const std::vector<PlayerState>& true_players,
+                        std::vector<PlayerState>& players) {
+    std::vector<char> covered(true_players.size(), 0);
+    for (const PlayerState& p : players) {
+      if (const PlayerState* t = TruePlayerOf(p, true_players)) {
+        covered[static_cast<size_t>(t - true_players.data())] = 1;
+      }
+    }
+    for (size_t i = 0; i < true_players.size(); ++i) {
+      if (covered[i]) continue;
+      PlayerState p = true_players[i];
+      p.pos_count = p.vel_count = p.body_count = 0;
+      players.push_back(p);
+    }
+  };
   if (parts.teammates) {
     state.teammates = truth.teammates;
-  } else if (parts.tracked_teammates) {
-    true_places(truth.teammates, state.teammates);
+  } else {
+    if (parts.tracked_teammates) true_places(truth.teammates, state.teammates);
+    if (parts.missing_teammates) add_missing(truth.teammates, state.teammates);
   }
   if (parts.opponents) {
     state.opponents = truth.opponents;
   } else {
     if (parts.tracked_opponents) true_places(truth.opponents, state.opponents);
+    if (parts.missing_opponents) add_missing(truth.opponents, state.opponents);
     if (parts.opponent_types) {
       for (PlayerState& o : state.opponents) {
         if (const PlayerState* t = TruePlayerOf(o, truth.opponents)) {

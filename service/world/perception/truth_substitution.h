@@ -21,6 +21,9 @@
 //              who is in the picture, the numbers and the pos_counts stay
 //              the estimate's; one nobody stands for is left as it is. With
 //              teammates / opponents the part is not used.
+//   missing_teammates, missing_opponents  the true players nobody in the
+//              estimate stands for are added (pos_count 0), after the
+//              tracked_* substitution; the estimate's players are kept.
 // The offside and defense lines are then computed from the substituted state.
 // The substitution happens only when the truth is of the same cycle as the
 // estimate; otherwise the estimate is left alone.
@@ -46,10 +49,12 @@ struct TruthParts {
   bool opponent_types = false;
   bool tracked_teammates = false;
   bool tracked_opponents = false;
+  bool missing_teammates = false;
+  bool missing_opponents = false;
 
   bool any() const {
     return self || ball || teammates || opponents || opponent_types || tracked_teammates ||
-           tracked_opponents;
+           tracked_opponents || missing_teammates || missing_opponents;
   }
   // The parts as ParseTruthParts reads them ("" when none).
   std::string ToString() const;
