@@ -92,6 +92,8 @@ configMapGenerator:
       - strategies/rules_wing_switch.textproto
       - strategies/rules_stamina_floor.textproto
       - strategies/rules_stamina_pace.textproto
+      - strategies/rules_receivers10.textproto
+      - strategies/rules_no_staleness.textproto
       - strategies/rules_s24.textproto
       - strategies/rules_support_near.textproto
       - strategies/rules_support_high.textproto
