@@ -15,4 +15,4 @@ add_subdirectory(behavior)
 add_subdirectory(strategy)
 add_subdirectory(serving)
 
-ss2d_executable(ss2d-brain SRCS main.cc DEPS ss2d_serving absl::flags_parse)
+ss2d_executable(ss2d-brain SRCS main.cc DEPS ss2d_serving ss2d_tracker_flags absl::flags_parse)

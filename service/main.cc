@@ -21,6 +21,7 @@
 #include "absl/time/time.h"
 #include "service/serving/model_factory.h"
 #include "service/serving/server.h"
+#include "service/world/perception/tracker_flags.h"
 
 ABSL_FLAG(std::string, listen, "127.0.0.1:50051", "host:port to serve on; port 0 picks a free one");
 ABSL_FLAG(int, workers, 0, "decision worker threads; 0 = one per hardware thread");
@@ -38,19 +39,6 @@ ABSL_FLAG(absl::Duration, max_decision_time, absl::Milliseconds(100),
 ABSL_FLAG(std::string, world_trace, "",
           "if set, an existing directory: each session writes <team>_<unum>.jsonl there, one "
           "world-model estimate per decision in server global coordinates");
-ABSL_FLAG(double, player_role_pull, ss2d::PlayerTracker::Options{}.role_pull,
-          "perception: share of the way a long-unseen named player moves each step "
-          "toward where his learned role puts him (PlayerTracker::Options::role_pull; 0 = off)");
-ABSL_FLAG(int, player_role_pull_after, ss2d::PlayerTracker::Options{}.role_pull_after,
-          "perception: cycles unseen before --player_role_pull applies "
-          "(PlayerTracker::Options::role_pull_after)");
-ABSL_FLAG(
-    double, player_role_name_gate, ss2d::PlayerTracker::Options{}.role_name_gate,
-    "perception: an unnumbered player seen within this many metres of an untracked "
-    "player's learned role takes his number (PlayerTracker::Options::role_name_gate; 0 = off)");
-ABSL_FLAG(int, player_sustain_vel_cycles, ss2d::PlayerTracker::Options{}.sustain_vel_cycles,
-          "perception: cycles an unseen player is taken to dash on at its last seen velocity "
-          "(PlayerTracker::Options::sustain_vel_cycles; 0 = its velocity decays at once)");
 ABSL_FLAG(std::string, record_dir, "",
           "if set, an existing directory: each session records its Hello, every request (with "
           "its arrival time) and every decision to one .ss2drec file there; replay them with "
@@ -140,24 +128,8 @@ int main(int argc, char** argv) {
   }
   ss2d::PerceptionWorldModel::Options perception;
   perception.decide_on_truth = *truth;
-  perception.players.sustain_vel_cycles = absl::GetFlag(FLAGS_player_sustain_vel_cycles);
-  perception.players.role_pull = absl::GetFlag(FLAGS_player_role_pull);
-  if (!(perception.players.role_pull >= 0.0 && perception.players.role_pull <= 1.0)) {
-    std::fprintf(stderr, "ss2d-brain: --player_role_pull must be in [0, 1]\n");
-    return 1;
-  }
-  perception.players.role_pull_after = absl::GetFlag(FLAGS_player_role_pull_after);
-  if (perception.players.role_pull_after < 0) {
-    std::fprintf(stderr, "ss2d-brain: --player_role_pull_after must be >= 0\n");
-    return 1;
-  }
-  perception.players.role_name_gate = absl::GetFlag(FLAGS_player_role_name_gate);
-  if (!(perception.players.role_name_gate >= 0.0)) {
-    std::fprintf(stderr, "ss2d-brain: --player_role_name_gate must be >= 0\n");
-    return 1;
-  }
-  if (perception.players.sustain_vel_cycles < 0) {
-    std::fprintf(stderr, "ss2d-brain: --player_sustain_vel_cycles must be >= 0\n");
+  if (absl::Status status = ss2d::ApplyTrackerFlags(perception.players); !status.ok()) {
+    std::fprintf(stderr, "ss2d-brain: %s\n", std::string(status.message()).c_str());
     return 1;
   }
   factories.world_model = ss2d::serving::WorldModelFactoryWith(perception);

@@ -5,4 +5,4 @@ ss2d_library(ss2d_replay
   DEPS ss2d_serving absl::str_format)
 ss2d_executable(ss2d-replay
   SRCS replay_main.cc
-  DEPS ss2d_replay absl::flags absl::flags_parse)
+  DEPS ss2d_replay ss2d_tracker_flags absl::flags absl::flags_parse)

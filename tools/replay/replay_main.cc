@@ -25,6 +25,7 @@
 #include "service/serving/recording_reader.h"
 #include "service/serving/session_recorder.h"
 #include "service/strategy/strategy_files.h"
+#include "service/world/perception/tracker_flags.h"
 #include "tools/replay/replayer.h"
 
 ABSL_FLAG(std::string, strategy, "",
@@ -40,18 +41,6 @@ ABSL_FLAG(std::string, trace, "",
 ABSL_FLAG(std::string, world_trace, "",
           "write each replayed session's world-model trace (as ss2d-brain --world_trace) into "
           "this directory (created if missing), for ss2d-world-accuracy against the match's .rcg");
-ABSL_FLAG(double, player_role_pull, ss2d::PlayerTracker::Options{}.role_pull,
-          "perception: share of the way a long-unseen named player moves each step "
-          "toward where his learned role puts him (PlayerTracker::Options::role_pull; 0 = off)");
-ABSL_FLAG(int, player_role_pull_after, ss2d::PlayerTracker::Options{}.role_pull_after,
-          "perception: cycles unseen before --player_role_pull applies "
-          "(PlayerTracker::Options::role_pull_after)");
-ABSL_FLAG(
-    double, player_role_name_gate, ss2d::PlayerTracker::Options{}.role_name_gate,
-    "perception: an unnumbered player seen within this many metres of an untracked "
-    "player's learned role takes his number (PlayerTracker::Options::role_name_gate; 0 = off)");
-ABSL_FLAG(int, player_sustain_vel_cycles, ss2d::PlayerTracker::Options{}.sustain_vel_cycles,
-          "perception: PlayerTracker::Options::sustain_vel_cycles (as ss2d-brain's flag)");
 ABSL_FLAG(bool, expect_identical, false, "exit 3 unless every decision equals the recorded one");
 ABSL_FLAG(bool, allow_truncated, false,
           "replay the complete entries of a recording cut mid-entry instead of refusing it");
@@ -177,25 +166,8 @@ int main(int argc, char** argv) {
     strategy_files = *std::move(opened);
   }
   options.world_trace_dir = absl::GetFlag(FLAGS_world_trace);
-  options.perception.players.sustain_vel_cycles = absl::GetFlag(FLAGS_player_sustain_vel_cycles);
-  options.perception.players.role_pull = absl::GetFlag(FLAGS_player_role_pull);
-  if (!(options.perception.players.role_pull >= 0.0 &&
-        options.perception.players.role_pull <= 1.0)) {
-    std::fprintf(stderr, "ss2d-replay: --player_role_pull must be in [0, 1]\n");
-    return 2;
-  }
-  options.perception.players.role_pull_after = absl::GetFlag(FLAGS_player_role_pull_after);
-  if (options.perception.players.role_pull_after < 0) {
-    std::fprintf(stderr, "ss2d-replay: --player_role_pull_after must be >= 0\n");
-    return 2;
-  }
-  options.perception.players.role_name_gate = absl::GetFlag(FLAGS_player_role_name_gate);
-  if (!(options.perception.players.role_name_gate >= 0.0)) {
-    std::fprintf(stderr, "ss2d-replay: --player_role_name_gate must be >= 0\n");
-    return 2;
-  }
-  if (options.perception.players.sustain_vel_cycles < 0) {
-    std::fprintf(stderr, "ss2d-replay: --player_sustain_vel_cycles must be >= 0\n");
+  if (absl::Status status = ss2d::ApplyTrackerFlags(options.perception.players); !status.ok()) {
+    std::fprintf(stderr, "ss2d-replay: %s\n", std::string(status.message()).c_str());
     return 2;
   }
   if (!options.world_trace_dir.empty()) {

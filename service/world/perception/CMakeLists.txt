@@ -10,6 +10,8 @@
 #   truth_substitution      research ablation: decide on parts of the ground truth
 #   perception_world_model  the WorldModel combining them
 #   world_trace             JSON-lines trace of the estimate (and truth)
+#   tracker_flags           the tracker's flags, shared by ss2d-brain and ss2d-replay
+#                           (own library: only binaries link absl::flags)
 ss2d_library(ss2d_perception
   SRCS
     landmarks.cc
@@ -24,3 +26,7 @@ ss2d_library(ss2d_perception
     perception_world_model.cc
     world_trace.cc
   DEPS ss2d_world ss2d_physics ss2d_params ss2d_geom ss2d_proto absl::status absl::statusor absl::strings)
+
+ss2d_library(ss2d_tracker_flags
+  SRCS tracker_flags.cc
+  DEPS ss2d_perception absl::flags absl::status)

@@ -1,0 +1,41 @@
+#include "service/world/perception/tracker_flags.h"
+
+#include "absl/flags/flag.h"
+
+ABSL_FLAG(int, player_sustain_vel_cycles, ss2d::PlayerTracker::Options{}.sustain_vel_cycles,
+          "perception: cycles an unseen player is taken to dash on at its last seen velocity "
+          "(PlayerTracker::Options::sustain_vel_cycles; 0 = its velocity decays at once)");
+ABSL_FLAG(double, player_role_pull, ss2d::PlayerTracker::Options{}.role_pull,
+          "perception: share of the way a long-unseen numbered player moves each step "
+          "toward where his learned role puts him (PlayerTracker::Options::role_pull; 0 = off)");
+ABSL_FLAG(int, player_role_pull_after, ss2d::PlayerTracker::Options{}.role_pull_after,
+          "perception: cycles unseen before --player_role_pull applies "
+          "(PlayerTracker::Options::role_pull_after)");
+ABSL_FLAG(
+    double, player_role_name_gate, ss2d::PlayerTracker::Options{}.role_name_gate,
+    "perception: an unnumbered player seen within this many metres of an untracked "
+    "player's learned role takes his number (PlayerTracker::Options::role_name_gate; 0 = off)");
+
+namespace ss2d {
+
+absl::Status ApplyTrackerFlags(PlayerTracker::Options& options) {
+  options.sustain_vel_cycles = absl::GetFlag(FLAGS_player_sustain_vel_cycles);
+  if (options.sustain_vel_cycles < 0) {
+    return absl::InvalidArgumentError("--player_sustain_vel_cycles must be >= 0");
+  }
+  options.role_pull = absl::GetFlag(FLAGS_player_role_pull);
+  if (!(options.role_pull >= 0.0 && options.role_pull <= 1.0)) {
+    return absl::InvalidArgumentError("--player_role_pull must be in [0, 1]");
+  }
+  options.role_pull_after = absl::GetFlag(FLAGS_player_role_pull_after);
+  if (options.role_pull_after < 0) {
+    return absl::InvalidArgumentError("--player_role_pull_after must be >= 0");
+  }
+  options.role_name_gate = absl::GetFlag(FLAGS_player_role_name_gate);
+  if (!(options.role_name_gate >= 0.0)) {
+    return absl::InvalidArgumentError("--player_role_name_gate must be >= 0");
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace ss2d
