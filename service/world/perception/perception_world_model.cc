@@ -151,6 +151,12 @@ void PerceptionWorldModel::Apply(const brain::v1::ServerMessage& message) {
   }
 }
 
+const Vector2D* PerceptionWorldModel::RoleBall() const {
+  const BallState& ball = ball_.state();
+  if (!state_.play_mode.IsPlayOn() || ball.pos_count > kRoleBallMaxCount) return nullptr;
+  return &ball.pos;
+}
+
 void PerceptionWorldModel::OnSenseBody(const brain::v1::SenseBody& sb) {
   if (last_sense_time_ >= 0 && sb.time() == last_sense_time_) {
     ++state_.stopped_cycles;
@@ -163,11 +169,7 @@ void PerceptionWorldModel::OnSenseBody(const brain::v1::SenseBody& sb) {
 
   const bool mv = moving();
   ball_.Predict(params_.server, mv);
-  // Long-unseen players are drawn toward their roles in play, with the
-  // ball known (PlayerTracker::Options::role_pull).
-  const BallState& ball = ball_.state();
-  const bool in_play = state_.play_mode.IsPlayOn() && ball.pos_count <= kRoleBallMaxCount;
-  players_.Predict(params_.server, mv, in_play ? &ball.pos : nullptr);
+  players_.Predict(params_.server, mv, RoleBall());
   self_.OnSenseBody(sb, self_type(), params_.server, mv);
   if (mv && sb.collision_ball() && self_.state().localized) {
     ball_.OnCollision(self_.state().pos, self_type().player_size + params_.server.ball_size);
@@ -190,10 +192,9 @@ void PerceptionWorldModel::OnSee(const brain::v1::See& see) {
   // the face); at the observer when the focus distance is 0.
   const Vector2D focus = me.pos + Vector2D::Polar(me.focus_dist, face + me.focus_dir);
   if (see.ball_seen()) ball_.OnSee(see.ball(), me.pos, face, me.vel, params_.server, focus);
-  const bool in_play = state_.play_mode.IsPlayOn() && ball_.state().pos_count <= kRoleBallMaxCount;
-  players_.OnSee(see, me.pos, face, me.vel, view_angle_, params_.server,
-                 in_play ? &ball_.state().pos : nullptr);
-  if (in_play) players_.LearnRoles(ball_.state().pos);
+  const Vector2D* role_ball = RoleBall();
+  players_.OnSee(see, me.pos, face, me.vel, view_angle_, params_.server, role_ball);
+  if (role_ball != nullptr) players_.LearnRoles(*role_ball);
 }
 
 void PerceptionWorldModel::OnHear(const brain::v1::Hear& hear) {

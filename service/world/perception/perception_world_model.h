@@ -90,6 +90,9 @@ class PerceptionWorldModel : public WorldModel {
   void OnSee(const brain::v1::See& see);
   void OnHear(const brain::v1::Hear& hear);
   bool moving() const { return state_.play_mode.mode != GameMode::kBeforeKickOff; }
+  // Where the players' roles are read and learned (PlayerTracker): the
+  // ball's estimate in play_on when it is known, else null.
+  const Vector2D* RoleBall() const;
   const PlayerType& self_type() const { return params_.Type(self_.state().type_id); }
 
   Options options_;

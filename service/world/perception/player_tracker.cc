@@ -1,6 +1,7 @@
 #include "service/world/perception/player_tracker.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <optional>
@@ -148,24 +149,26 @@ void PlayerTracker::OnHeard(int team, int unum, const Vector2D& pos, int age) {
 }
 
 void PlayerTracker::NameByRoles(const Vector2D& ball) {
+  constexpr double kFar = 1e9;
   for (int t = 0; t < 2; ++t) {
     auto& tracks = tracks_[t];
+    std::array<bool, 12> tracked{};
+    for (const PlayerState& o : tracks) {
+      if (o.unum >= 1 && o.unum <= 11) tracked[static_cast<size_t>(o.unum)] = true;
+    }
+    if (t == 0) tracked[static_cast<size_t>(our_unum_)] = true;
     for (PlayerState& tr : tracks) {
       if (tr.unum != 0 || tr.pos_count != 0) continue;
       int best = 0;
-      double best_d = 0.0, second_d = 0.0;
+      double best_d = kFar, second_d = kFar;
       for (int unum = 1; unum <= 11; ++unum) {
-        if (t == 0 && unum == our_unum_) continue;
-        bool tracked = false;
-        for (const PlayerState& o : tracks) tracked = tracked || o.unum == unum;
-        if (tracked) continue;
+        if (tracked[static_cast<size_t>(unum)]) continue;
         const std::optional<Vector2D> role = roles_[t].Predict(unum, ball);
         if (!role) continue;
         const double d = role->Dist(tr.pos);
-        if (best == 0 || d < best_d) {
+        if (d < best_d) {
           second_d = best_d;
           best_d = d;
-          if (best == 0) second_d = 1e9;
           best = unum;
         } else if (d < second_d) {
           second_d = d;
@@ -174,6 +177,7 @@ void PlayerTracker::NameByRoles(const Vector2D& ball) {
       if (best > 0 && best_d <= options_.role_name_gate &&
           second_d >= best_d + options_.role_name_margin) {
         tr.unum = best;
+        tracked[static_cast<size_t>(best)] = true;
       }
     }
   }

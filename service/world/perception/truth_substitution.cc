@@ -30,19 +30,30 @@ const PlayerState* TruePlayerOf(const PlayerState& estimated,
   return best;
 }
 
+// Every part by name, in ToString's order.
+struct NamedPart {
+  const char* name;
+  bool TruthParts::*field;
+};
+constexpr NamedPart kParts[] = {
+    {"self", &TruthParts::self},
+    {"ball", &TruthParts::ball},
+    {"teammates", &TruthParts::teammates},
+    {"opponents", &TruthParts::opponents},
+    {"opponent_types", &TruthParts::opponent_types},
+    {"tracked_teammates", &TruthParts::tracked_teammates},
+    {"tracked_opponents", &TruthParts::tracked_opponents},
+    {"missing_teammates", &TruthParts::missing_teammates},
+    {"missing_opponents", &TruthParts::missing_opponents},
+};
+
 }  // namespace
 
 std::string TruthParts::ToString() const {
   std::vector<std::string> names;
-  if (self) names.push_back("self");
-  if (ball) names.push_back("ball");
-  if (teammates) names.push_back("teammates");
-  if (opponents) names.push_back("opponents");
-  if (opponent_types) names.push_back("opponent_types");
-  if (tracked_teammates) names.push_back("tracked_teammates");
-  if (tracked_opponents) names.push_back("tracked_opponents");
-  if (missing_teammates) names.push_back("missing_teammates");
-  if (missing_opponents) names.push_back("missing_opponents");
+  for (const NamedPart& p : kParts) {
+    if (this->*p.field) names.push_back(p.name);
+  }
   return absl::StrJoin(names, ",");
 }
 
@@ -54,30 +65,19 @@ absl::StatusOr<TruthParts> ParseTruthParts(std::string_view text) {
     name = absl::StripAsciiWhitespace(name);
     if (name == "all") {
       parts.self = parts.ball = parts.teammates = parts.opponents = true;
-    } else if (name == "self") {
-      parts.self = true;
-    } else if (name == "ball") {
-      parts.ball = true;
-    } else if (name == "teammates") {
-      parts.teammates = true;
-    } else if (name == "opponents") {
-      parts.opponents = true;
-    } else if (name == "opponent_types") {
-      parts.opponent_types = true;
-    } else if (name == "tracked_teammates") {
-      parts.tracked_teammates = true;
-    } else if (name == "tracked_opponents") {
-      parts.tracked_opponents = true;
-    } else if (name == "missing_teammates") {
-      parts.missing_teammates = true;
-    } else if (name == "missing_opponents") {
-      parts.missing_opponents = true;
-    } else {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "truth part '", name,
-          "': expected self, ball, teammates, opponents, opponent_types, tracked_teammates, "
-          "tracked_opponents, missing_teammates, missing_opponents or all"));
+      continue;
     }
+    const NamedPart* found = nullptr;
+    for (const NamedPart& p : kParts) {
+      if (name == p.name) found = &p;
+    }
+    if (found == nullptr) {
+      std::vector<std::string> expected;
+      for (const NamedPart& p : kParts) expected.push_back(p.name);
+      return absl::InvalidArgumentError(absl::StrCat("truth part '", name, "': expected ",
+                                                     absl::StrJoin(expected, ", "), " or all"));
+    }
+    parts.*(found->field) = true;
   }
   return parts;
 }
