@@ -280,6 +280,64 @@ TEST(TruthPartsTest, MissingPlayersAreAddedFromTheTruthBesideTheEstimates) {
   EXPECT_TRUE(ParseTruthParts("missing_opponents")->missing_opponents);
 }
 
+TEST(TruthPartsTest, FreshPlayersLoseTheirStalenessAndAnonymousOnesTakeTheirNumbers) {
+  WorldState truth;
+  truth.cycle = 3;
+  PlayerState o4;
+  o4.unum = 4;
+  o4.type_id = 2;
+  o4.pos = Vector2D(10.0, 0.0);
+  PlayerState o9 = o4;
+  o9.unum = 9;
+  o9.type_id = 5;
+  o9.pos = Vector2D(30.0, 10.0);
+  truth.opponents = {o4, o9};
+  WorldState est;
+  est.cycle = 3;
+  PlayerState e4;  // #4, 1 m off, unseen for 8 cycles
+  e4.unum = 4;
+  e4.pos = Vector2D(11.0, 0.0);
+  e4.pos_count = e4.vel_count = e4.body_count = 8;
+  PlayerState near9;  // anonymous, 2 m from #9
+  near9.pos = Vector2D(30.0, 12.0);
+  near9.pos_count = 3;
+  PlayerState near4;  // anonymous, next to #4, whose number e4 already has
+  near4.pos = Vector2D(10.0, 1.0);
+  est.opponents = {e4, near9, near4};
+  TruthParts parts;
+  parts.fresh_opponents = parts.numbered_opponents = true;
+  ASSERT_TRUE(SubstituteTruth(truth, parts, est));
+  ASSERT_EQ(est.opponents.size(), 3u);
+  EXPECT_EQ(est.opponents[0].pos.x, 11.0);  // places stay the estimate's
+  EXPECT_EQ(est.opponents[0].pos_count, 0);
+  EXPECT_EQ(est.opponents[0].vel_count, 0);
+  EXPECT_EQ(est.opponents[0].body_count, 0);
+  EXPECT_EQ(est.opponents[1].unum, 9);
+  EXPECT_EQ(est.opponents[1].type_id, 5);
+  EXPECT_EQ(est.opponents[1].pos.y, 12.0);
+  EXPECT_EQ(est.opponents[1].pos_count, 0);
+  EXPECT_EQ(est.opponents[2].unum, 0);  // #4 is taken
+  EXPECT_EQ(parts.ToString(), "fresh_opponents,numbered_opponents");
+  // With tracked_*, the newly numbered player is placed by his number; the
+  // missing players are added after the fresh ones.
+  absl::StatusOr<TruthParts> parsed = ParseTruthParts(
+      "numbered_teammates,numbered_opponents,tracked_opponents,fresh_teammates,missing_teammates");
+  ASSERT_TRUE(parsed.ok());
+  WorldState est2;
+  est2.cycle = 3;
+  est2.opponents = {near9};
+  PlayerState t7;
+  t7.unum = 7;
+  t7.pos = Vector2D(-5.0, 0.0);
+  truth.teammates = {t7};
+  ASSERT_TRUE(SubstituteTruth(truth, *parsed, est2));
+  ASSERT_EQ(est2.opponents.size(), 1u);
+  EXPECT_EQ(est2.opponents[0].pos.y, 10.0);
+  EXPECT_EQ(est2.opponents[0].pos_count, 3);
+  ASSERT_EQ(est2.teammates.size(), 1u);
+  EXPECT_EQ(est2.teammates[0].unum, 7);
+}
+
 TEST(TruthPartsTest, ParsesNamesAndRejectsUnknownOnes) {
   absl::StatusOr<TruthParts> none = ParseTruthParts("");
   ASSERT_TRUE(none.ok());

@@ -45,6 +45,10 @@ constexpr NamedPart kParts[] = {
     {"tracked_opponents", &TruthParts::tracked_opponents},
     {"missing_teammates", &TruthParts::missing_teammates},
     {"missing_opponents", &TruthParts::missing_opponents},
+    {"fresh_teammates", &TruthParts::fresh_teammates},
+    {"fresh_opponents", &TruthParts::fresh_opponents},
+    {"numbered_teammates", &TruthParts::numbered_teammates},
+    {"numbered_opponents", &TruthParts::numbered_opponents},
 };
 
 }  // namespace
@@ -120,16 +124,43 @@ bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldStat
       players.push_back(p);
     }
   };
+  auto fresh = [](std::vector<PlayerState>& players) {
+    for (PlayerState& p : players) p.pos_count = p.vel_count = p.body_count = 0;
+  };
+  // Runs before true_places: an unnumbered player is matched by distance
+  // from where the estimate has him.
+  auto number = [](const std::vector<PlayerState>& true_players,
+                   std::vector<PlayerState>& players) {
+    std::vector<char> used(12, 0);
+    for (const PlayerState& p : players) {
+      if (p.unum >= 1 && p.unum <= 11) used[static_cast<size_t>(p.unum)] = 1;
+    }
+    for (PlayerState& p : players) {
+      if (p.unum > 0) continue;
+      const PlayerState* t = TruePlayerOf(p, true_players);
+      if (t == nullptr || t->unum < 1 || t->unum > 11 || used[static_cast<size_t>(t->unum)]) {
+        continue;
+      }
+      used[static_cast<size_t>(t->unum)] = 1;
+      p.unum = t->unum;
+      p.type_id = t->type_id;
+      p.goalie = t->goalie;
+    }
+  };
   if (parts.teammates) {
     state.teammates = truth.teammates;
   } else {
+    if (parts.numbered_teammates) number(truth.teammates, state.teammates);
     if (parts.tracked_teammates) true_places(truth.teammates, state.teammates);
+    if (parts.fresh_teammates) fresh(state.teammates);
     if (parts.missing_teammates) add_missing(truth.teammates, state.teammates);
   }
   if (parts.opponents) {
     state.opponents = truth.opponents;
   } else {
+    if (parts.numbered_opponents) number(truth.opponents, state.opponents);
     if (parts.tracked_opponents) true_places(truth.opponents, state.opponents);
+    if (parts.fresh_opponents) fresh(state.opponents);
     if (parts.missing_opponents) add_missing(truth.opponents, state.opponents);
     if (parts.opponent_types) {
       for (PlayerState& o : state.opponents) {

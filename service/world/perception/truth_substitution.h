@@ -24,6 +24,15 @@
 //   missing_teammates, missing_opponents  the true players nobody in the
 //              estimate stands for are added (pos_count 0), after the
 //              tracked_* substitution; the estimate's players are kept.
+//   fresh_teammates, fresh_opponents  the estimate's players (before any
+//              missing_* are added) get pos_count, vel_count and body_count
+//              0, as if all were seen this cycle: what our decisions charge
+//              for a player's staleness is then nothing, where he is stays
+//              the estimate's (or tracked_*'s).
+//   numbered_teammates, numbered_opponents  an estimated player without a
+//              uniform number takes the number (and type, goalie flag) of
+//              the true player he stands for (the nearest within 3 m) when no
+//              other estimated player has that number.
 // The offside and defense lines are then computed from the substituted state.
 // The substitution happens only when the truth is of the same cycle as the
 // estimate; otherwise the estimate is left alone.
@@ -51,10 +60,15 @@ struct TruthParts {
   bool tracked_opponents = false;
   bool missing_teammates = false;
   bool missing_opponents = false;
+  bool fresh_teammates = false;
+  bool fresh_opponents = false;
+  bool numbered_teammates = false;
+  bool numbered_opponents = false;
 
   bool any() const {
     return self || ball || teammates || opponents || opponent_types || tracked_teammates ||
-           tracked_opponents || missing_teammates || missing_opponents;
+           tracked_opponents || missing_teammates || missing_opponents || fresh_teammates ||
+           fresh_opponents || numbered_teammates || numbered_opponents;
   }
   // The parts as ParseTruthParts reads them ("" when none).
   std::string ToString() const;
