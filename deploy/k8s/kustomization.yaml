@@ -94,6 +94,8 @@ configMapGenerator:
       - strategies/rules_stamina_pace.textproto
       - strategies/rules_receivers10.textproto
       - strategies/rules_no_staleness.textproto
+      - strategies/rules_no_charges.textproto
+      - strategies/rules_view_fresh_players.textproto
       - strategies/rules_s24.textproto
       - strategies/rules_support_near.textproto
       - strategies/rules_support_high.textproto

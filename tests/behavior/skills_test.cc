@@ -572,6 +572,26 @@ TEST_F(SkillsTest, ViewGlancesAwayFromABallItHasJustSeen) {
   EXPECT_GT(FaceAfterView(w, options), 60.0);
 }
 
+TEST_F(SkillsTest, ViewWeighsPlayersByTheirStalenessUpToTheirOwnCap) {
+  // The ball 15 m ahead (seen 2 cycles ago: kept in the cone), an opponent
+  // unseen for 8 cycles 10 m out 70 deg to the left, one seen this cycle
+  // 5 m out 70 deg to the right: no cone holds all three. By staleness
+  // the neck goes left; with player_max_staleness 0 both weigh as fresh
+  // and the nearer one wins.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {15.0, 0.0});
+  w.ball.pos_count = 2;
+  PlayerState stale = Player(false, 9, Vector2D::Polar(10.0, 70.0));
+  stale.pos_count = 8;
+  PlayerState fresh = Player(false, 10, Vector2D::Polar(5.0, -70.0));
+  fresh.pos_count = 0;
+  w.opponents = {stale, fresh};
+  ViewOptions options;
+  EXPECT_EQ(options.player_max_staleness, 10);
+  EXPECT_GT(FaceAfterView(w, options), 10.0);
+  options.player_max_staleness = 0;
+  EXPECT_LT(FaceAfterView(w, options), -10.0);
+}
+
 TEST_F(SkillsTest, ViewScansDirectionsItHasNotLookedAt) {
   // Nothing to look at but a felt ball: with scanning on, the neck sweeps
   // both sides within a few cycles and covers what it had not looked at;

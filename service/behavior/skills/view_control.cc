@@ -72,12 +72,13 @@ void ViewControl::Apply(const DecisionContext& ctx, const std::vector<LookTarget
     if (d < options_.opponent_radius) {
       targets.push_back({o.pos + o.vel,
                          options_.opponent_weight * (1.0 - d / (2.0 * options_.opponent_radius)),
-                         o.pos_count});
+                         std::min(o.pos_count, options_.player_max_staleness)});
     }
   }
   for (const PlayerState& t : w.teammates) {
     if (eye.Dist(t.pos) < options_.teammate_radius) {
-      targets.push_back({t.pos + t.vel, options_.teammate_weight, t.pos_count});
+      targets.push_back({t.pos + t.vel, options_.teammate_weight,
+                         std::min(t.pos_count, options_.player_max_staleness)});
     }
   }
 

@@ -84,6 +84,10 @@ struct ViewOptions {
   // farther, glance even when somebody may kick it (helios-base's
   // off-ball neck does).
   double glance_check_dist = 15.0;
+  // The staleness of a nearby opponent or teammate counts up to this
+  // (cycles; max_staleness caps it too). 0: players weigh as if seen this
+  // cycle, the ball and the plan's targets keep their staleness.
+  int player_max_staleness = 10;
 };
 
 class ViewControl {
