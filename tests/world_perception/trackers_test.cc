@@ -396,6 +396,65 @@ TEST_F(PlayerTrackerTest, LongUnseenPlayerIsDrawnTowardHisLearnedRole) {
   EXPECT_LT(no_ball.opponents()[0].pos.Dist(before), 0.5);
 }
 
+TEST_F(PlayerTrackerTest, PlayersWithNoTrackAreFilledInAtTheirLearnedRoles) {
+  // Opponents 5 and 6 are seen 200 times with the ball here and there, then
+  // not for 60 cycles: their tracks are gone, their roles stay.
+  PlayerTracker::Options options;
+  options.role_fill_count = 30;
+  PlayerTracker tracker(options);
+  tracker.Reset("Us", 4);
+  auto role5 = [](const Vector2D& ball) { return Vector2D(12.0 + 0.15 * ball.x, 0.05 * ball.y); };
+  auto role6 = [](const Vector2D& ball) { return Vector2D(20.0 + 0.2 * ball.x, -15.0); };
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> bx(-40.0, 40.0), by(-30.0, 30.0);
+  for (int i = 0; i < 200; ++i) {
+    const Vector2D ball(bx(rng), by(rng));
+    brain::v1::See see;
+    synth_.AddPlayer(me_, {role5(ball), {}}, "Them", 5, true, 0, &see);
+    synth_.AddPlayer(me_, {role6(ball), {}}, "Them", 6, true, 0, &see);
+    tracker.OnSee(see, me_.pos, 0.0, {}, 120.0, sp_);
+    tracker.LearnRoles(ball);
+    tracker.Predict(sp_, true);
+  }
+  ASSERT_EQ(tracker.opponents().size(), 2u);
+  const Vector2D ball(30.0, 10.0);
+  std::vector<PlayerState> picture = tracker.opponents();
+  tracker.FillFromRoles(1, ball, picture);
+  EXPECT_EQ(picture.size(), 2u);  // both tracked: nobody to fill in
+  for (int i = 0; i < 60; ++i) tracker.Predict(sp_, true);
+  tracker.OnSee(brain::v1::See(), me_.pos, 180.0, {}, 60.0, sp_);
+  ASSERT_TRUE(tracker.opponents().empty());
+
+  picture.clear();
+  tracker.FillFromRoles(1, ball, picture);
+  ASSERT_EQ(picture.size(), 2u);
+  EXPECT_EQ(picture[0].unum, 5);
+  EXPECT_LT(picture[0].pos.Dist(role5(ball)), 0.5);
+  EXPECT_EQ(picture[0].pos_count, 30);
+  EXPECT_FALSE(picture[0].ours);
+  EXPECT_EQ(picture[1].unum, 6);
+  EXPECT_LT(picture[1].pos.Dist(role6(ball)), 0.5);
+  // No roles learned for our team: nothing is filled in.
+  std::vector<PlayerState> mates;
+  tracker.FillFromRoles(0, ball, mates);
+  EXPECT_TRUE(mates.empty());
+
+  // An unnumbered opponent seen near 6's role stands for him: only 5 is
+  // filled in.
+  brain::v1::See see;
+  synth_.AddPlayer(me_, {role6(ball) + Vector2D(2.0, 1.0), {}}, "Them", 6, false, 0, &see);
+  tracker.OnSee(see, me_.pos, 0.0, {}, 120.0, sp_);
+  ASSERT_EQ(tracker.opponents().size(), 1u);
+  picture = tracker.opponents();
+  tracker.FillFromRoles(1, ball, picture);
+  ASSERT_EQ(picture.size(), 2u);
+  EXPECT_EQ(picture[1].unum, 5);
+
+  // Off (the default): nothing.
+  PlayerTracker::Options off;
+  EXPECT_EQ(off.role_fill_count, 0);
+}
+
 TEST_F(PlayerTrackerTest, HeardTeammatesUpdateTheirTrackButNeverSelf) {
   brain::v1::See s1;
   synth_.AddPlayer(me_, {{10, 0}, {}}, "Us", 7, true, 0, &s1);

@@ -263,6 +263,10 @@ void PerceptionWorldModel::Finish() {
   state_.ball = ball_.state();
   state_.teammates = players_.teammates();
   state_.opponents = players_.opponents();
+  if (const Vector2D* role_ball = RoleBall()) {
+    players_.FillFromRoles(0, *role_ball, state_.teammates);
+    players_.FillFromRoles(1, *role_ball, state_.opponents);
+  }
   for (PlayerState& p : state_.teammates) {
     if (p.unum >= 1 && p.unum <= 11 && our_types_[static_cast<size_t>(p.unum)] >= 0) {
       p.type_id = our_types_[static_cast<size_t>(p.unum)];

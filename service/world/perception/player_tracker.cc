@@ -183,6 +183,36 @@ void PlayerTracker::NameByRoles(const Vector2D& ball) {
   }
 }
 
+void PlayerTracker::FillFromRoles(int team, const Vector2D& ball,
+                                  std::vector<PlayerState>& players) const {
+  if (options_.role_fill_count <= 0) return;
+  const size_t max_players = team == 0 ? 10 : 11;
+  std::array<bool, 12> tracked{};
+  for (const PlayerState& p : tracks_[team]) {
+    if (p.unum >= 1 && p.unum <= 11) tracked[static_cast<size_t>(p.unum)] = true;
+  }
+  if (team == 0 && our_unum_ >= 1 && our_unum_ <= 11)
+    tracked[static_cast<size_t>(our_unum_)] = true;
+  size_t count = tracks_[team].size();
+  for (int unum = 1; unum <= 11 && count < max_players; ++unum) {
+    if (tracked[static_cast<size_t>(unum)]) continue;
+    const std::optional<Vector2D> role = roles_[team].Predict(unum, ball);
+    if (!role) continue;
+    bool stood_for = false;
+    for (const PlayerState& p : tracks_[team]) {
+      if (p.unum == 0 && p.pos.Dist(*role) < options_.role_fill_gate) stood_for = true;
+    }
+    if (stood_for) continue;
+    PlayerState ghost;
+    ghost.unum = unum;
+    ghost.ours = team == 0;
+    ghost.pos = *role;
+    ghost.pos_count = options_.role_fill_count;
+    players.push_back(ghost);
+    ++count;
+  }
+}
+
 void PlayerTracker::OnSee(const brain::v1::See& see, const Vector2D& self_pos, double face,
                           const Vector2D& self_vel, double view_angle, const ServerParam& sp,
                           const Vector2D* role_ball) {

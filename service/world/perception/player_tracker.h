@@ -85,6 +85,13 @@ class PlayerTracker {
     // farther. 0 = off.
     double role_name_gate = 0.0;
     double role_name_margin = 3.0;
+    // Role fill (FillFromRoles): a numbered player of a team with no track,
+    // while the team has fewer tracks than players and no unnumbered track
+    // stands within role_fill_gate metres of his role, is put into the
+    // decision's picture where his role puts him, with this pos_count (so
+    // the staleness charges treat him as long unseen). 0 = off.
+    int role_fill_count = 0;
+    double role_fill_gate = 8.0;
     RoleModel::Options roles;
   };
 
@@ -125,6 +132,13 @@ class PlayerTracker {
   // The same for a teammate's report of itself (never self; at most 10
   // teammate tracks).
   void OnHeardTeammate(int unum, const Vector2D& pos, int age);
+
+  // Appends to `players` (team `team`'s tracks: [0] ours, [1] theirs) a
+  // player at his role (zero velocity, unknown body) for each numbered
+  // player Options::role_fill_count says is missing, with the ball at
+  // `ball`; the tracks themselves are not changed. Nothing when
+  // role_fill_count is 0 or the team's roles are not learned yet.
+  void FillFromRoles(int team, const Vector2D& ball, std::vector<PlayerState>& players) const;
 
   const std::vector<PlayerState>& teammates() const { return tracks_[0]; }
   const std::vector<PlayerState>& opponents() const { return tracks_[1]; }

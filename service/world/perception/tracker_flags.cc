@@ -16,6 +16,11 @@ ABSL_FLAG(
     "perception: an unnumbered player seen within this many metres of an untracked "
     "player's learned role takes his number (PlayerTracker::Options::role_name_gate; 0 = off)");
 
+ABSL_FLAG(int, player_role_fill, ss2d::PlayerTracker::Options{}.role_fill_count,
+          "perception: a numbered player with no track is put into the decision's picture at "
+          "his learned role with this pos_count (PlayerTracker::Options::role_fill_count; "
+          "0 = off)");
+
 namespace ss2d {
 
 absl::Status ApplyTrackerFlags(PlayerTracker::Options& options) {
@@ -34,6 +39,10 @@ absl::Status ApplyTrackerFlags(PlayerTracker::Options& options) {
   options.role_name_gate = absl::GetFlag(FLAGS_player_role_name_gate);
   if (!(options.role_name_gate >= 0.0)) {
     return absl::InvalidArgumentError("--player_role_name_gate must be >= 0");
+  }
+  options.role_fill_count = absl::GetFlag(FLAGS_player_role_fill);
+  if (options.role_fill_count < 0) {
+    return absl::InvalidArgumentError("--player_role_fill must be >= 0");
   }
   return absl::OkStatus();
 }

@@ -5,6 +5,7 @@
 //   --player_role_pull           PlayerTracker::Options::role_pull
 //   --player_role_pull_after     PlayerTracker::Options::role_pull_after
 //   --player_role_name_gate      PlayerTracker::Options::role_name_gate
+//   --player_role_fill           PlayerTracker::Options::role_fill_count
 // Each defaults to the Options default. Linking this library defines the
 // flags; call ApplyTrackerFlags after absl::ParseCommandLine.
 #ifndef SS2D_SERVICE_WORLD_PERCEPTION_TRACKER_FLAGS_H_
