@@ -336,6 +336,20 @@ TEST(TruthPartsTest, FreshPlayersLoseTheirStalenessAndAnonymousOnesTakeTheirNumb
   EXPECT_EQ(est2.opponents[0].pos_count, 3);
   ASSERT_EQ(est2.teammates.size(), 1u);
   EXPECT_EQ(est2.teammates[0].unum, 7);
+  // motion_*: the true velocity and body, the estimate's position.
+  WorldState est3;
+  est3.cycle = 3;
+  est3.opponents = {e4};
+  truth.opponents[0].vel = Vector2D(0.4, 0.0);
+  truth.opponents[0].body = 90.0;
+  TruthParts motion;
+  motion.motion_opponents = true;
+  ASSERT_TRUE(SubstituteTruth(truth, motion, est3));
+  EXPECT_EQ(est3.opponents[0].pos.x, 11.0);
+  EXPECT_EQ(est3.opponents[0].vel.x, 0.4);
+  EXPECT_EQ(est3.opponents[0].body, 90.0);
+  EXPECT_EQ(est3.opponents[0].pos_count, 8);
+  EXPECT_EQ(motion.ToString(), "motion_opponents");
 }
 
 TEST(TruthPartsTest, ParsesNamesAndRejectsUnknownOnes) {

@@ -49,6 +49,8 @@ constexpr NamedPart kParts[] = {
     {"fresh_opponents", &TruthParts::fresh_opponents},
     {"numbered_teammates", &TruthParts::numbered_teammates},
     {"numbered_opponents", &TruthParts::numbered_opponents},
+    {"motion_teammates", &TruthParts::motion_teammates},
+    {"motion_opponents", &TruthParts::motion_opponents},
 };
 
 }  // namespace
@@ -98,10 +100,10 @@ bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldStat
   }
   if (parts.ball) state.ball = truth.ball;
   auto true_places = [](const std::vector<PlayerState>& true_players,
-                        std::vector<PlayerState>& players) {
+                        std::vector<PlayerState>& players, bool with_pos) {
     for (PlayerState& p : players) {
       if (const PlayerState* t = TruePlayerOf(p, true_players)) {
-        p.pos = t->pos;
+        if (with_pos) p.pos = t->pos;
         p.vel = t->vel;
         p.body = t->body;
       }
@@ -151,7 +153,9 @@ bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldStat
     state.teammates = truth.teammates;
   } else {
     if (parts.numbered_teammates) number(truth.teammates, state.teammates);
-    if (parts.tracked_teammates) true_places(truth.teammates, state.teammates);
+    if (parts.tracked_teammates || parts.motion_teammates) {
+      true_places(truth.teammates, state.teammates, parts.tracked_teammates);
+    }
     if (parts.fresh_teammates) fresh(state.teammates);
     if (parts.missing_teammates) add_missing(truth.teammates, state.teammates);
   }
@@ -159,7 +163,9 @@ bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldStat
     state.opponents = truth.opponents;
   } else {
     if (parts.numbered_opponents) number(truth.opponents, state.opponents);
-    if (parts.tracked_opponents) true_places(truth.opponents, state.opponents);
+    if (parts.tracked_opponents || parts.motion_opponents) {
+      true_places(truth.opponents, state.opponents, parts.tracked_opponents);
+    }
     if (parts.fresh_opponents) fresh(state.opponents);
     if (parts.missing_opponents) add_missing(truth.opponents, state.opponents);
     if (parts.opponent_types) {

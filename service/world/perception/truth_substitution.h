@@ -29,6 +29,9 @@
 //              0, as if all were seen this cycle: what our decisions charge
 //              for a player's staleness is then nothing, where he is stays
 //              the estimate's (or tracked_*'s).
+//   motion_teammates, motion_opponents  as tracked_*, but only the true
+//              velocity and body: the positions stay the estimate's. With
+//              tracked_* the part is not used.
 //   numbered_teammates, numbered_opponents  an estimated player without a
 //              uniform number takes the number (and type, goalie flag) of
 //              the true player he stands for (the nearest within 3 m) when no
@@ -64,11 +67,14 @@ struct TruthParts {
   bool fresh_opponents = false;
   bool numbered_teammates = false;
   bool numbered_opponents = false;
+  bool motion_teammates = false;
+  bool motion_opponents = false;
 
   bool any() const {
     return self || ball || teammates || opponents || opponent_types || tracked_teammates ||
            tracked_opponents || missing_teammates || missing_opponents || fresh_teammates ||
-           fresh_opponents || numbered_teammates || numbered_opponents;
+           fresh_opponents || numbered_teammates || numbered_opponents || motion_teammates ||
+           motion_opponents;
   }
   // The parts as ParseTruthParts reads them ("" when none).
   std::string ToString() const;
