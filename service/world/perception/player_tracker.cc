@@ -191,8 +191,9 @@ void PlayerTracker::FillFromRoles(int team, const Vector2D& ball,
   for (const PlayerState& p : tracks_[team]) {
     if (p.unum >= 1 && p.unum <= 11) tracked[static_cast<size_t>(p.unum)] = true;
   }
-  if (team == 0 && our_unum_ >= 1 && our_unum_ <= 11)
+  if (team == 0 && our_unum_ >= 1 && our_unum_ <= 11) {
     tracked[static_cast<size_t>(our_unum_)] = true;
+  }
   size_t count = tracks_[team].size();
   for (int unum = 1; unum <= 11 && count < max_players; ++unum) {
     if (tracked[static_cast<size_t>(unum)]) continue;

@@ -26,9 +26,10 @@
 //              tracked_* substitution; the estimate's players are kept.
 //   fresh_teammates, fresh_opponents  the estimate's players (before any
 //              missing_* are added) get pos_count, vel_count and body_count
-//              0, as if all were seen this cycle: what our decisions charge
-//              for a player's staleness is then nothing, where he is stays
-//              the estimate's (or tracked_*'s).
+//              0, as if all were seen this cycle: neither the decisions'
+//              staleness charges nor the neck's weighting see a stale player
+//              (the neck's choice changes what is perceived next); where he
+//              is stays the estimate's (or tracked_*'s).
 //   motion_teammates, motion_opponents  as tracked_*, but only the true
 //              velocity and body: the positions stay the estimate's. With
 //              tracked_* the part is not used.
