@@ -149,31 +149,33 @@ bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldStat
       p.goalie = t->goalie;
     }
   };
-  if (parts.teammates) {
-    state.teammates = truth.teammates;
-  } else {
-    if (parts.numbered_teammates) number(truth.teammates, state.teammates);
-    if (parts.tracked_teammates || parts.motion_teammates) {
-      true_places(truth.teammates, state.teammates, parts.tracked_teammates);
+  // One team's parts, in their order: numbers, places / motion, counts,
+  // then the missing players.
+  struct TeamParts {
+    bool all, numbered, tracked, motion, fresh, missing;
+  };
+  auto substitute_team = [&](const TeamParts& p, const std::vector<PlayerState>& true_players,
+                             std::vector<PlayerState>& players) {
+    if (p.all) {
+      players = true_players;
+      return;
     }
-    if (parts.fresh_teammates) fresh(state.teammates);
-    if (parts.missing_teammates) add_missing(truth.teammates, state.teammates);
-  }
-  if (parts.opponents) {
-    state.opponents = truth.opponents;
-  } else {
-    if (parts.numbered_opponents) number(truth.opponents, state.opponents);
-    if (parts.tracked_opponents || parts.motion_opponents) {
-      true_places(truth.opponents, state.opponents, parts.tracked_opponents);
-    }
-    if (parts.fresh_opponents) fresh(state.opponents);
-    if (parts.missing_opponents) add_missing(truth.opponents, state.opponents);
-    if (parts.opponent_types) {
-      for (PlayerState& o : state.opponents) {
-        if (const PlayerState* t = TruePlayerOf(o, truth.opponents)) {
-          o.type_id = t->type_id;
-          o.goalie = t->goalie;
-        }
+    if (p.numbered) number(true_players, players);
+    if (p.tracked || p.motion) true_places(true_players, players, p.tracked);
+    if (p.fresh) fresh(players);
+    if (p.missing) add_missing(true_players, players);
+  };
+  substitute_team({parts.teammates, parts.numbered_teammates, parts.tracked_teammates,
+                   parts.motion_teammates, parts.fresh_teammates, parts.missing_teammates},
+                  truth.teammates, state.teammates);
+  substitute_team({parts.opponents, parts.numbered_opponents, parts.tracked_opponents,
+                   parts.motion_opponents, parts.fresh_opponents, parts.missing_opponents},
+                  truth.opponents, state.opponents);
+  if (!parts.opponents && parts.opponent_types) {
+    for (PlayerState& o : state.opponents) {
+      if (const PlayerState* t = TruePlayerOf(o, truth.opponents)) {
+        o.type_id = t->type_id;
+        o.goalie = t->goalie;
       }
     }
   }
