@@ -55,6 +55,30 @@ brain::v1::Hello HelloFrom(const std::vector<brain::v1::ServerMessage>& msgs, si
   return hello;
 }
 
+// The truth of the TruthParts tests below, at cycle 3: teammates #7 at (5, 5)
+// and #8 at (-20, 0), both moving at (0.5, 0); opponents #4 at (10, 0) and
+// #9 at (30, 10).
+WorldState TwoAndTwoTruth() {
+  WorldState truth;
+  truth.cycle = 3;
+  PlayerState mate;
+  mate.unum = 7;
+  mate.pos = Vector2D(5.0, 5.0);
+  mate.vel = Vector2D(0.5, 0.0);
+  PlayerState mate8 = mate;
+  mate8.unum = 8;
+  mate8.pos = Vector2D(-20.0, 0.0);
+  truth.teammates = {mate, mate8};
+  PlayerState opp;
+  opp.unum = 4;
+  opp.pos = Vector2D(10.0, 0.0);
+  PlayerState opp9 = opp;
+  opp9.unum = 9;
+  opp9.pos = Vector2D(30.0, 10.0);
+  truth.opponents = {opp, opp9};
+  return truth;
+}
+
 TEST(ReplayTest, EstimateTracksFullstateTruth) {
   const std::vector<brain::v1::ServerMessage> msgs =
       LoadTranscript(std::string(SS2D_TEST_DATA_DIR) + "/player_v18_fullstate.txt");
@@ -183,23 +207,7 @@ TEST(TruthPartsTest, OpponentTypesComeByUnumOrFromTheNearestTrueOpponent) {
 }
 
 TEST(TruthPartsTest, TrackedPlayersTakeTheirTruePlacesButTheSetStaysTheEstimates) {
-  WorldState truth;
-  truth.cycle = 3;
-  PlayerState mate;
-  mate.unum = 7;
-  mate.pos = Vector2D(5.0, 5.0);
-  mate.vel = Vector2D(0.5, 0.0);
-  PlayerState mate8 = mate;
-  mate8.unum = 8;
-  mate8.pos = Vector2D(-20.0, 0.0);
-  truth.teammates = {mate, mate8};
-  PlayerState opp;
-  opp.unum = 4;
-  opp.pos = Vector2D(10.0, 0.0);
-  PlayerState opp9 = opp;
-  opp9.unum = 9;
-  opp9.pos = Vector2D(30.0, 10.0);
-  truth.opponents = {opp, opp9};
+  const WorldState truth = TwoAndTwoTruth();
   WorldState est;
   est.cycle = 3;
   PlayerState stale_mate;  // #7, 6 m off and unseen for 12 cycles
@@ -239,22 +247,7 @@ TEST(TruthPartsTest, TrackedPlayersTakeTheirTruePlacesButTheSetStaysTheEstimates
 }
 
 TEST(TruthPartsTest, MissingPlayersAreAddedFromTheTruthBesideTheEstimates) {
-  WorldState truth;
-  truth.cycle = 3;
-  PlayerState t7;
-  t7.unum = 7;
-  t7.pos = Vector2D(5.0, 5.0);
-  PlayerState t8 = t7;
-  t8.unum = 8;
-  t8.pos = Vector2D(-20.0, 0.0);
-  truth.teammates = {t7, t8};
-  PlayerState o4;
-  o4.unum = 4;
-  o4.pos = Vector2D(10.0, 0.0);
-  PlayerState o9 = o4;
-  o9.unum = 9;
-  o9.pos = Vector2D(30.0, 10.0);
-  truth.opponents = {o4, o9};
+  const WorldState truth = TwoAndTwoTruth();
   WorldState est;
   est.cycle = 3;
   PlayerState e7;  // #7, off and stale: kept as it is
