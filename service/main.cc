@@ -64,7 +64,8 @@ ABSL_FLAG(
     "research ablation: the parts (self, ball, teammates, opponents, opponent_types, "
     "tracked_teammates, tracked_opponents, missing_teammates, missing_opponents, "
     "fresh_teammates, fresh_opponents, numbered_teammates, numbered_opponents, "
-    "motion_teammates, motion_opponents or all) of "
+    "motion_teammates, motion_opponents or all; scopes of tracked_* and motion_*: "
+    "tracked_min_count=N, tracked_max_count=N, tracked_max_ball_dist=D) of "
     "the server's fullstate that perception-mode sessions decide on instead of their estimate; "
     "needs server::fullstate_l/_r on and proxies without --fullstate");
 ABSL_FLAG(bool, health, true, "serve grpc.health.v1.Health");

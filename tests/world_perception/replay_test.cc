@@ -345,6 +345,56 @@ TEST(TruthPartsTest, FreshPlayersLoseTheirStalenessAndAnonymousOnesTakeTheirNumb
   EXPECT_EQ(motion.ToString(), "motion_opponents");
 }
 
+// The scopes split tracked_* by staleness and by distance to the ball: only
+// the players inside them take their true places.
+TEST(TruthPartsTest, TrackedScopesLimitTheTruthToStaleOrNearPlayers) {
+  const WorldState truth = TwoAndTwoTruth();
+  auto estimate = [] {
+    WorldState est;
+    est.cycle = 3;
+    est.ball.pos = Vector2D(9.0, 0.0);
+    PlayerState near_fresh;  // #4, 1 m from the ball, seen this cycle
+    near_fresh.unum = 4;
+    near_fresh.pos = Vector2D(9.0, 1.0);
+    near_fresh.pos_count = 0;
+    PlayerState far_stale;  // #9, 22 m from the ball, unseen for 7 cycles
+    far_stale.unum = 9;
+    far_stale.pos = Vector2D(27.0, 14.0);
+    far_stale.pos_count = 7;
+    est.opponents = {near_fresh, far_stale};
+    return est;
+  };
+  absl::StatusOr<TruthParts> stale = ParseTruthParts("tracked_opponents, tracked_min_count=3");
+  ASSERT_TRUE(stale.ok()) << stale.status();
+  WorldState est = estimate();
+  ASSERT_TRUE(SubstituteTruth(truth, *stale, est));
+  EXPECT_EQ(est.opponents[0].pos.y, 1.0);   // fresh: kept
+  EXPECT_EQ(est.opponents[1].pos.x, 30.0);  // stale: true
+  EXPECT_EQ(stale->ToString(), "tracked_opponents,tracked_min_count=3");
+
+  absl::StatusOr<TruthParts> seen = ParseTruthParts("tracked_opponents,tracked_max_count=2");
+  ASSERT_TRUE(seen.ok());
+  est = estimate();
+  ASSERT_TRUE(SubstituteTruth(truth, *seen, est));
+  EXPECT_EQ(est.opponents[0].pos.y, 0.0);
+  EXPECT_EQ(est.opponents[1].pos.x, 27.0);
+
+  absl::StatusOr<TruthParts> near =
+      ParseTruthParts("motion_opponents,tracked_opponents,tracked_max_ball_dist=15");
+  ASSERT_TRUE(near.ok());
+  est = estimate();
+  ASSERT_TRUE(SubstituteTruth(truth, *near, est));
+  EXPECT_EQ(est.opponents[0].pos.y, 0.0);
+  EXPECT_EQ(est.opponents[1].pos.y, 14.0);
+  EXPECT_EQ(near->ToString(), "tracked_opponents,motion_opponents,tracked_max_ball_dist=15");
+
+  for (const char* bad : {"tracked_min_count=x", "tracked_max_count=-1", "tracked_reach=3"}) {
+    absl::StatusOr<TruthParts> parsed = ParseTruthParts(bad);
+    ASSERT_FALSE(parsed.ok()) << bad;
+    EXPECT_EQ(parsed.status().code(), absl::StatusCode::kInvalidArgument);
+  }
+}
+
 TEST(TruthPartsTest, ParsesNamesAndRejectsUnknownOnes) {
   absl::StatusOr<TruthParts> none = ParseTruthParts("");
   ASSERT_TRUE(none.ok());

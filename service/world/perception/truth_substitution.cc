@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
@@ -60,6 +61,12 @@ std::string TruthParts::ToString() const {
   for (const NamedPart& p : kParts) {
     if (this->*p.field) names.push_back(p.name);
   }
+  if (tracked_min_count > 0) names.push_back(absl::StrCat("tracked_min_count=", tracked_min_count));
+  if (tracked_max_count >= 0)
+    names.push_back(absl::StrCat("tracked_max_count=", tracked_max_count));
+  if (tracked_max_ball_dist > 0.0) {
+    names.push_back(absl::StrCat("tracked_max_ball_dist=", tracked_max_ball_dist));
+  }
   return absl::StrJoin(names, ",");
 }
 
@@ -71,6 +78,27 @@ absl::StatusOr<TruthParts> ParseTruthParts(std::string_view text) {
     name = absl::StripAsciiWhitespace(name);
     if (name == "all") {
       parts.self = parts.ball = parts.teammates = parts.opponents = true;
+      continue;
+    }
+    if (const size_t eq = name.find('='); eq != absl::string_view::npos) {
+      const absl::string_view key = absl::StripAsciiWhitespace(name.substr(0, eq));
+      const absl::string_view value = absl::StripAsciiWhitespace(name.substr(eq + 1));
+      double number = 0.0;
+      if (!absl::SimpleAtod(value, &number) || !(number >= 0.0)) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("truth scope '", name, "': the value must be a number >= 0"));
+      }
+      if (key == "tracked_min_count") {
+        parts.tracked_min_count = static_cast<int>(number);
+      } else if (key == "tracked_max_count") {
+        parts.tracked_max_count = static_cast<int>(number);
+      } else if (key == "tracked_max_ball_dist") {
+        parts.tracked_max_ball_dist = number;
+      } else {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "truth scope '", key,
+            "': expected tracked_min_count, tracked_max_count or tracked_max_ball_dist"));
+      }
       continue;
     }
     const NamedPart* found = nullptr;
@@ -99,9 +127,18 @@ bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldStat
     state.self.localized = true;
   }
   if (parts.ball) state.ball = truth.ball;
-  auto true_places = [](const std::vector<PlayerState>& true_players,
-                        std::vector<PlayerState>& players, bool with_pos) {
+  // Whether tracked_* / motion_* apply to an estimated player (their
+  // scopes, on the estimate's pos_count and ball).
+  auto in_scope = [&parts, &state](const PlayerState& p) {
+    if (p.pos_count < parts.tracked_min_count) return false;
+    if (parts.tracked_max_count >= 0 && p.pos_count > parts.tracked_max_count) return false;
+    return parts.tracked_max_ball_dist <= 0.0 ||
+           p.pos.Dist(state.ball.pos) <= parts.tracked_max_ball_dist;
+  };
+  auto true_places = [&in_scope](const std::vector<PlayerState>& true_players,
+                                 std::vector<PlayerState>& players, bool with_pos) {
     for (PlayerState& p : players) {
+      if (!in_scope(p)) continue;
       if (const PlayerState* t = TruePlayerOf(p, true_players)) {
         if (with_pos) p.pos = t->pos;
         p.vel = t->vel;

@@ -37,12 +37,22 @@
 //              uniform number takes the number (and type, goalie flag) of
 //              the true player he stands for (the nearest within 3 m) when no
 //              other estimated player has that number.
+// Scopes of tracked_* and motion_* (items "key=value" in the list; a
+// player outside them keeps the estimate's place and motion):
+//   tracked_min_count=N  only players with pos_count >= N (default 0)
+//   tracked_max_count=N  only players with pos_count <= N (default: any)
+//   tracked_max_ball_dist=D  only players within D metres of the
+//              decision's ball (the estimate's, or the true one with
+//              `ball`; default 0: any distance)
+// so the cost of the error can be split by staleness and by place.
 // The offside and defense lines are then computed from the substituted state.
 // The substitution happens only when the truth is of the same cycle as the
 // estimate; otherwise the estimate is left alone.
 //
-// ParseTruthParts reads a comma-separated list of the part names above, or
-// "all" (the first four), or "" (none); anything else is an InvalidArgument error naming it.
+// ParseTruthParts reads a comma-separated list of the part names and scopes
+// above, or "all" (the first four), or "" (none); anything else (an unknown
+// name, a scope value that is not a number >= 0) is an InvalidArgument
+// error naming it.
 #ifndef SS2D_SERVICE_WORLD_PERCEPTION_TRUTH_SUBSTITUTION_H_
 #define SS2D_SERVICE_WORLD_PERCEPTION_TRUTH_SUBSTITUTION_H_
 
@@ -70,6 +80,10 @@ struct TruthParts {
   bool numbered_opponents = false;
   bool motion_teammates = false;
   bool motion_opponents = false;
+  // Scopes of tracked_* / motion_*.
+  int tracked_min_count = 0;
+  int tracked_max_count = -1;          // -1: no upper bound
+  double tracked_max_ball_dist = 0.0;  // 0: any distance
 
   bool any() const {
     return self || ball || teammates || opponents || opponent_types || tracked_teammates ||
