@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
 #include "client-agent/protocol/server_message_parser.h"
 #include "google/protobuf/util/message_differencer.h"
 #include "service/behavior/strategy_factory.h"
@@ -22,6 +23,8 @@
 #include "service/serving/session_registry.h"
 #include "service/strategy/strategy_files.h"
 #include "service/strategy/strategy_store.h"
+#include "tools/rcg_reader.h"
+#include "tools/replay/rcg_fullstate.h"
 #include "tools/replay/replayer.h"
 
 namespace ss2d::serving {
@@ -295,10 +298,13 @@ int RecordTranscript(const std::string& dir, const std::string& strategy) {
   // One request per think (synch mode), carrying the sensations since the
   // previous one.
   pb::DecisionRequest request;
+  int cycle = 0;
   for (const pb::ServerMessage& sensation : t.sensations) {
     *request.add_messages() = sensation;
+    if (sensation.has_sense_body()) cycle = sensation.sense_body().time();
     if (!sensation.has_think()) continue;
     request.set_sequence(++sequence);
+    request.set_cycle(cycle);  // as the proxy sets it: the latest sensation's
     request.set_deadline_ms(40);
     request.set_trigger(pb::DECISION_TRIGGER_THINK);
     if (sequence > 1) *request.mutable_previous_sent() = previous;
@@ -476,6 +482,88 @@ TEST(ReplayTest, WorldTraceHasOneLinePerDecision) {
   EXPECT_EQ(lines, decisions);
   EXPECT_EQ(with_ball, lines);
   EXPECT_EQ(with_body, lines);
+}
+
+// A show line becomes the fullstate the server would have sent: global
+// frame, sides, flags; players not on the field are left out.
+TEST(RcgFullStateTest, AShowBecomesTheServersFullstate) {
+  const std::string text =
+      "ULG6\n(playmode 0 play_on)\n"
+      "(show 12 ((b) 1.5 -2 0.5 0.25) "
+      "((l 1) 3 0x9 -50 1 0.1 0 10 20 (v h 120) (s 8000 1 1 130600) (c 0 0 0 0 0 0 0 0 0 0 0 0)) "
+      "((r 7) 2 0x1003 4 -5 -0.2 0.3 -170 -30 (v h 90) (s 7000 0.9 1 120000) "
+      "(c 1 2 3 0 0 0 0 0 0 0 0 0)) "
+      "((r 8) 0 0x0 0 0 0 0 0 0 (v h 90) (s 8000 1 1 130600) (c 0 0 0 0 0 0 0 0 0 0 0 0)))\n";
+  absl::StatusOr<rcg::Log> log = rcg::ParseRcg(text);
+  ASSERT_TRUE(log.ok()) << log.status();
+  ASSERT_EQ(log->LastShowAt(12), 0);
+  const pb::FullState fs = replay::FullStateFromShow(log->shows[0]);
+  EXPECT_EQ(fs.time(), 12);
+  EXPECT_EQ(fs.play_mode(), "play_on");
+  EXPECT_DOUBLE_EQ(fs.ball().x(), 1.5);
+  EXPECT_DOUBLE_EQ(fs.ball().vy(), 0.25);
+  ASSERT_EQ(fs.players_size(), 2);  // #8 of the right is off the field
+  const pb::FullStatePlayer& goalie = fs.players(0);
+  EXPECT_EQ(goalie.side(), pb::SIDE_LEFT);
+  EXPECT_TRUE(goalie.goalie());
+  EXPECT_EQ(goalie.type(), 3);
+  EXPECT_DOUBLE_EQ(goalie.body(), 10.0);
+  const pb::FullStatePlayer& seven = fs.players(1);
+  EXPECT_EQ(seven.side(), pb::SIDE_RIGHT);
+  EXPECT_EQ(seven.unum(), 7);
+  EXPECT_FALSE(seven.goalie());
+  EXPECT_TRUE(seven.kicking());
+  EXPECT_TRUE(seven.tackling());
+  EXPECT_DOUBLE_EQ(seven.x(), 4.0);
+  EXPECT_DOUBLE_EQ(seven.vy(), 0.3);
+  EXPECT_DOUBLE_EQ(seven.neck(), -30.0);
+  EXPECT_DOUBLE_EQ(seven.stamina(), 7000.0);
+}
+
+// --truth_rcg: the game log's truth reaches the replayed decisions only
+// through the parts asked for.
+TEST(ReplayTest, TheGameLogsTruthChangesOnlyTheDecisionsOfTheChosenParts) {
+  const std::string dir = TempDir("replay_truth");
+  const int decisions = RecordTranscript(dir, "");
+  ASSERT_GT(decisions, 20);
+  absl::StatusOr<Recording> recording = ReadRecording(RecordingFiles(dir)->front());
+  ASSERT_TRUE(recording.ok()) << recording.status();
+  // A "truth" with the ball somewhere else at every recorded cycle.
+  std::string text = "ULG6\n(playmode 0 play_on)\n";
+  int shows = 0;
+  int last_cycle = -1;
+  for (const pb::RecordEntry& entry : recording->entries) {
+    if (!entry.has_decision()) continue;
+    const int cycle = entry.decision().request().cycle();
+    if (cycle == last_cycle) continue;
+    last_cycle = cycle;
+    absl::StrAppend(&text, "(show ", cycle,
+                    " ((b) 30 -20 0 0) ((r 9) 0 0x1 25 -18 0 0 180 0 (v h 90) "
+                    "(s 8000 1 1 130600) (c 0 0 0 0 0 0 0 0 0 0 0 0)))\n");
+    ++shows;
+  }
+  ASSERT_GT(shows, 20);
+  absl::StatusOr<rcg::Log> log = rcg::ParseRcg(text);
+  ASSERT_TRUE(log.ok()) << log.status();
+
+  replay::ReplayOptions no_parts;
+  no_parts.truth_log = &*log;
+  absl::StatusOr<replay::SessionReplay> same = replay::Replay(*recording, no_parts);
+  ASSERT_TRUE(same.ok()) << same.status();
+  EXPECT_EQ(same->identical, same->decisions.size()) << same->first_difference;
+
+  replay::ReplayOptions ball = no_parts;
+  ball.perception.decide_on_truth.ball = true;
+  absl::StatusOr<replay::SessionReplay> moved = replay::Replay(*recording, ball);
+  ASSERT_TRUE(moved.ok()) << moved.status();
+  size_t same_body = 0;
+  for (const replay::ReplayedDecision& d : moved->decisions) same_body += d.identical_body;
+  // (The transcript starts before the kick-off, where the ball matters
+  // less.)
+  EXPECT_LT(same_body, moved->decisions.size() * 9 / 10);
+  const std::string report = replay::LatencyReport({*moved});
+  EXPECT_NE(report.find("identical body commands: "), std::string::npos) << report;
+  EXPECT_NE(report.find("recorded kicks replayed as the same kick: "), std::string::npos) << report;
 }
 
 TEST(ReplayTest, PercentileIsNearestRank) {

@@ -3,9 +3,14 @@
 // decision came out the same, and a latency summary per stage.
 //
 //   ss2d-replay [--strategy_dir DIR] [--strategy NAME] [--per_decision] [--trace FILE]
-//               [--world_trace DIR] [--expect_identical] [--allow_truncated] PATH...
+//               [--world_trace DIR] [--expect_identical] [--allow_truncated]
+//               [--truth_rcg FILE --decide_on_truth PARTS] PATH...
 //   ss2d-replay --cut_to_cycle C --out DIR PATH...     (shorten recordings)
 //
+// --truth_rcg gives the recorded match's ground truth (its .rcg) so that
+// --decide_on_truth (ss2d-brain's research ablation, TruthParts) applies
+// offline: the identical shares then say how many decisions those parts
+// of the truth change.
 // PATH: a .ss2drec file or a directory of them. Exit codes: 0 done; 1 a
 // recording could not be read or replayed (one line each on stderr says
 // why); 2 bad flags; 3 with --expect_identical, some decision differed.
@@ -26,6 +31,8 @@
 #include "service/serving/session_recorder.h"
 #include "service/strategy/strategy_files.h"
 #include "service/world/perception/tracker_flags.h"
+#include "service/world/perception/truth_substitution.h"
+#include "tools/rcg_reader.h"
 #include "tools/replay/replayer.h"
 
 ABSL_FLAG(std::string, strategy, "",
@@ -41,6 +48,12 @@ ABSL_FLAG(std::string, trace, "",
 ABSL_FLAG(std::string, world_trace, "",
           "write each replayed session's world-model trace (as ss2d-brain --world_trace) into "
           "this directory (created if missing), for ss2d-world-accuracy against the match's .rcg");
+ABSL_FLAG(std::string, truth_rcg, "",
+          "the recorded match's .rcg: each replayed request gets that cycle's fullstate (for "
+          "--decide_on_truth)");
+ABSL_FLAG(std::string, decide_on_truth, "",
+          "with --truth_rcg: the parts of the truth the replayed decisions use (ss2d-brain's "
+          "--decide_on_truth)");
 ABSL_FLAG(bool, expect_identical, false, "exit 3 unless every decision equals the recorded one");
 ABSL_FLAG(bool, allow_truncated, false,
           "replay the complete entries of a recording cut mid-entry instead of refusing it");
@@ -168,6 +181,28 @@ int main(int argc, char** argv) {
   options.world_trace_dir = absl::GetFlag(FLAGS_world_trace);
   if (absl::Status status = ss2d::ApplyTrackerFlags(options.perception.players); !status.ok()) {
     std::fprintf(stderr, "ss2d-replay: %s\n", std::string(status.message()).c_str());
+    return 2;
+  }
+  absl::StatusOr<ss2d::TruthParts> truth_parts =
+      ss2d::ParseTruthParts(absl::GetFlag(FLAGS_decide_on_truth));
+  if (!truth_parts.ok()) {
+    std::fprintf(stderr, "ss2d-replay: --decide_on_truth: %s\n",
+                 std::string(truth_parts.status().message()).c_str());
+    return 2;
+  }
+  options.perception.decide_on_truth = *truth_parts;
+  ss2d::rcg::Log truth_log;
+  if (const std::string path = absl::GetFlag(FLAGS_truth_rcg); !path.empty()) {
+    absl::StatusOr<ss2d::rcg::Log> read = ss2d::rcg::ReadRcgFile(path);
+    if (!read.ok()) {
+      std::fprintf(stderr, "ss2d-replay: --truth_rcg %s: %s\n", path.c_str(),
+                   std::string(read.status().message()).c_str());
+      return 2;
+    }
+    truth_log = *std::move(read);
+    options.truth_log = &truth_log;
+  } else if (truth_parts->any()) {
+    std::fprintf(stderr, "ss2d-replay: --decide_on_truth needs --truth_rcg\n");
     return 2;
   }
   if (!options.world_trace_dir.empty()) {

@@ -12,6 +12,7 @@
 #include "service/behavior/strategy_factory.h"
 #include "service/serving/model_factory.h"
 #include "service/serving/session.h"
+#include "tools/replay/rcg_fullstate.h"
 
 namespace ss2d::replay {
 namespace {
@@ -103,9 +104,19 @@ absl::StatusOr<SessionReplay> Replay(const serving::Recording& recording,
     const pb::RecordedDecision& recorded = entry.decision();
     if (result.recorded_strategy.empty()) result.recorded_strategy = recorded.strategy();
     serving::DecisionInfo info;
+    const pb::DecisionRequest* request = &recorded.request();
+    pb::DecisionRequest with_truth;
+    if (options.truth_log != nullptr) {
+      if (const int show = options.truth_log->LastShowAt(request->cycle()); show >= 0) {
+        with_truth = *request;
+        *with_truth.add_messages()->mutable_fullstate() =
+            FullStateFromShow(options.truth_log->shows[static_cast<size_t>(show)]);
+        request = &with_truth;
+      }
+    }
     const auto received = std::chrono::steady_clock::now();
     absl::StatusOr<pb::Decision> decision =
-        session.Decide(owner, recorded.request(), received, timing, &info);
+        session.Decide(owner, *request, received, timing, &info);
     if (!decision.ok()) {
       return absl::Status(decision.status().code(),
                           absl::StrCat(recording.path, ": cycle ", recorded.request().cycle(), ": ",
@@ -116,6 +127,9 @@ absl::StatusOr<SessionReplay> Replay(const serving::Recording& recording,
     d.sequence = recorded.request().sequence();
     d.identical = google::protobuf::util::MessageDifferencer::Equals(
         decision->commands(), recorded.decision().commands());
+    d.identical_body = google::protobuf::util::MessageDifferencer::Equals(
+        decision->commands().body(), recorded.decision().commands().body());
+    d.recorded_kick = recorded.decision().commands().body().has_kick();
     const pb::DecisionTimings& t = decision->timings();
     d.world_update_us = t.world_update_us();
     d.decide_us = t.decide_us();
@@ -163,6 +177,9 @@ absl::StatusOr<SessionReplay> Replay(const serving::Recording& recording,
 std::string LatencyReport(const std::vector<SessionReplay>& replays) {
   size_t decisions = 0;
   size_t identical = 0;
+  size_t identical_body = 0;
+  size_t kicks = 0;
+  size_t identical_kicks = 0;
   std::vector<int64_t> stages[2][3];  // [replay, recorded][world_update, decide, total]
   std::string strategies;
   std::string recorded_strategies;
@@ -178,6 +195,9 @@ std::string LatencyReport(const std::vector<SessionReplay>& replays) {
                       r.recorded_strategy);
     }
     for (const ReplayedDecision& d : r.decisions) {
+      identical_body += d.identical_body ? 1 : 0;
+      kicks += d.recorded_kick ? 1 : 0;
+      identical_kicks += d.recorded_kick && d.identical_body ? 1 : 0;
       stages[0][0].push_back(d.world_update_us);
       stages[0][1].push_back(d.decide_us);
       stages[0][2].push_back(d.total_us);
@@ -190,10 +210,15 @@ std::string LatencyReport(const std::vector<SessionReplay>& replays) {
       absl::StrFormat("replayed %d sessions, %d decisions; strategy %s (recorded: %s)\n",
                       replays.size(), decisions, strategies.empty() ? "-" : strategies,
                       recorded_strategies.empty() ? "-" : recorded_strategies);
-  absl::StrAppendFormat(
-      &out, "identical decisions: %d of %d (%.2f %%)\n", identical, decisions,
-      decisions == 0 ? 0.0
-                     : 100.0 * static_cast<double>(identical) / static_cast<double>(decisions));
+  auto share = [](size_t part, size_t whole) {
+    return whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole);
+  };
+  absl::StrAppendFormat(&out, "identical decisions: %d of %d (%.2f %%)\n", identical, decisions,
+                        share(identical, decisions));
+  absl::StrAppendFormat(&out, "identical body commands: %d of %d (%.2f %%)\n", identical_body,
+                        decisions, share(identical_body, decisions));
+  absl::StrAppendFormat(&out, "recorded kicks replayed as the same kick: %d of %d (%.2f %%)\n",
+                        identical_kicks, kicks, share(identical_kicks, kicks));
   const char* const names[3] = {"world_update", "decide", "total"};
   const char* const titles[2] = {"replayed here (ms)", "recorded in the match (ms)"};
   for (int k = 0; k < 2; ++k) {

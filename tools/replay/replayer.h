@@ -25,6 +25,7 @@
 #include "service/serving/recording_reader.h"
 #include "service/strategy/strategy_store.h"
 #include "service/world/perception/perception_world_model.h"
+#include "tools/rcg_reader.h"
 
 namespace ss2d::replay {
 
@@ -48,6 +49,15 @@ struct ReplayOptions {
   // The perception world model's options (e.g. a tracker change to score
   // offline); the defaults are the brain's.
   PerceptionWorldModel::Options perception;
+  // The recorded match's game log, or null. When set, every replayed
+  // request gets the fullstate of its cycle from the log's last show of that
+  // cycle (FullStateFromShow) appended to its messages, so
+  // perception.decide_on_truth applies as in a match with fullstate on. The
+  // perception itself and the commands the proxy sent stay the recorded
+  // ones: each decision is the one the brain would have taken at that point
+  // of the recorded match with those parts true (the strategy's own memory
+  // follows its replayed decisions). Borrowed.
+  const rcg::Log* truth_log = nullptr;
 };
 
 // One replayed decision.
@@ -55,6 +65,10 @@ struct ReplayedDecision {
   int cycle = 0;
   uint64_t sequence = 0;
   bool identical = false;
+  // The body commands (dash, turn, kick, ...) alone are equal; whether the
+  // recorded one is a kick (an on-ball decision).
+  bool identical_body = false;
+  bool recorded_kick = false;
   // This run (Session::Decide's DecisionTimings).
   int64_t world_update_us = 0;
   int64_t decide_us = 0;
@@ -86,8 +100,9 @@ absl::StatusOr<SessionReplay> Replay(const serving::Recording& recording,
                                      const ReplayOptions& options,
                                      serving::DecisionTraceWriter* trace = nullptr);
 
-// The summary: decisions and identical ones, then p50/p95/p99/max (ms) per
-// stage (world_update, decide, total) of the replay and of the recording.
+// The summary: decisions and identical ones (all commands, body commands,
+// recorded kicks), then p50/p95/p99/max (ms) per stage (world_update, decide, total) of the replay
+// and of the recording.
 std::string LatencyReport(const std::vector<SessionReplay>& replays);
 
 // Exact nearest-rank percentile (q in [0, 1]) of `values` (sorted here).
