@@ -511,6 +511,49 @@ TEST_F(PlayerTrackerTest, HeardOpponentsUpdateOnlyStalerTracks) {
   EXPECT_EQ(nine->pos_count, 1);
 }
 
+// Options::heard_motion: a heard report of a moving player keeps his seen
+// velocity and is advanced by it for the report's age; without it his
+// velocity is lost and his track stands still.
+TEST_F(PlayerTrackerTest, HeardReportsOfAMovingPlayerKeepHisMotionWhenAsked) {
+  for (const bool keep : {false, true}) {
+    PlayerTracker::Options options;
+    options.heard_motion = keep;
+    PlayerTracker tracker(options);
+    tracker.Reset("Us", 4);
+    brain::v1::See s1;
+    // #5 runs along x at 0.4 m a cycle (the decayed velocity the see tells).
+    synth_.AddPlayer(me_, {{10, 0}, {0.4, 0.0}}, "Them", 5, true, 0, &s1);
+    tracker.OnSee(s1, me_.pos, 0.0, {}, 120.0, sp_);
+    ASSERT_EQ(tracker.opponents().size(), 1u);
+    ASSERT_EQ(tracker.opponents()[0].vel_count, 0);
+    const double step = tracker.opponents()[0].vel.x / sp_.player_decay;  // ~1 m a cycle
+    ASSERT_GT(step, 0.8);
+    for (int i = 0; i < 3; ++i) tracker.Predict(sp_, true);
+    // A teammate saw him one cycle ago at x = 12.5 (the truth then: 12.0).
+    tracker.OnHeardOpponent(5, {12.5, 0.0}, 1);
+    const PlayerState* five = Find(tracker.opponents(), 5);
+    ASSERT_NE(five, nullptr);
+    EXPECT_EQ(five->pos_count, 1);
+    if (keep) {
+      EXPECT_NEAR(five->pos.x, 12.5 + step, 1e-9);
+      EXPECT_EQ(five->vel_count, 3);
+    } else {
+      EXPECT_NEAR(five->pos.x, 12.5, 1e-9);
+      EXPECT_EQ(five->vel.x, 0.0);
+    }
+    tracker.Predict(sp_, true);
+    EXPECT_NEAR(Find(tracker.opponents(), 5)->pos.x, keep ? 12.5 + 2 * step : 12.5, 1e-9);
+    // A report far off what his motion says (another player, or a turn):
+    // taken as is, the velocity dropped.
+    if (keep) {
+      for (int i = 0; i < 2; ++i) tracker.Predict(sp_, true);
+      tracker.OnHeardOpponent(5, {5.0, 8.0}, 1);
+      EXPECT_NEAR(Find(tracker.opponents(), 5)->pos.x, 5.0, 1e-9);
+      EXPECT_EQ(Find(tracker.opponents(), 5)->vel.x, 0.0);
+    }
+  }
+}
+
 // --- the whole model ------------------------------------------------------
 
 brain::v1::Hello MakeHello(brain::v1::Side side, int unum) {

@@ -34,6 +34,7 @@ void PlayerTracker::Reset(std::string_view our_team, int our_unum) {
 
 void PlayerTracker::Predict(const ServerParam& sp, bool moving, const Vector2D* role_ball) {
   const bool pull = moving && role_ball != nullptr && options_.role_pull > 0.0;
+  player_decay_ = sp.player_decay;
   for (int t = 0; t < 2; ++t) {
     for (PlayerState& p : tracks_[t]) {
       if (!moving) {
@@ -142,6 +143,16 @@ void PlayerTracker::OnHeard(int team, int unum, const Vector2D& pos, int age) {
   PlayerState& t = tracks[static_cast<size_t>(idx)];
   t.ours = team == 0;
   t.unum = unum;
+  if (options_.heard_motion && t.vel_count < options_.sustain_vel_cycles && player_decay_ > 0.0) {
+    // Where the report's player has run on since, at his seen velocity (as
+    // Predict moves him).
+    const Vector2D now = pos + t.vel / player_decay_ * static_cast<double>(age);
+    if (now.Dist(t.pos) <= options_.heard_motion_gate) {
+      t.pos = now;
+      t.pos_count = age;
+      return;
+    }
+  }
   t.pos = pos;
   t.pos_count = age;
   t.vel = Vector2D();

@@ -92,6 +92,18 @@ class PlayerTracker {
     // the staleness charges treat him as long unseen). 0 = off.
     int role_fill_count = 0;
     double role_fill_gate = 8.0;
+    // Heard motion: a heard report (OnHeardOpponent / OnHeardTeammate) of a
+    // player whose track has a velocity seen within sustain_vel_cycles, and
+    // whose position advanced by that velocity for the report's age is
+    // within heard_motion_gate metres of the track, moves the track there
+    // and keeps its velocity (the report is `age` cycles old and says
+    // nothing of motion). Off: the track takes the reported position as is
+    // and its velocity becomes unknown (zero), so a moving player falls
+    // behind. (The players we held 1-2 cycles after a see, moving, were 0.3
+    // / 0.8 m behind where they ran on (median, fill1 m01, docs/TEAM.md
+    // "Session 30").)
+    bool heard_motion = false;
+    double heard_motion_gate = 2.5;
     RoleModel::Options roles;
   };
 
@@ -127,7 +139,8 @@ class PlayerTracker {
   // track when the report is fresher than it (adopting the nearest
   // anonymous track within the gate when none has the number), or starts
   // one while the team has fewer than 11 tracks; its velocity is then
-  // unknown (zero, vel_count stale).
+  // unknown (zero, vel_count stale) unless Options::heard_motion keeps it
+  // (with the player_decay of the last Predict).
   void OnHeardOpponent(int unum, const Vector2D& pos, int age);
   // The same for a teammate's report of itself (never self; at most 10
   // teammate tracks).
@@ -159,6 +172,7 @@ class PlayerTracker {
   std::vector<PlayerState> tracks_[2];
   std::vector<char> matched_[2];
   RoleModel roles_[2];
+  double player_decay_ = 0.4;  // of the last Predict (Options::heard_motion)
 };
 
 }  // namespace ss2d

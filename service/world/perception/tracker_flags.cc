@@ -21,6 +21,10 @@ ABSL_FLAG(int, player_role_fill, ss2d::PlayerTracker::Options{}.role_fill_count,
           "his learned role with this pos_count (PlayerTracker::Options::role_fill_count; "
           "0 = off)");
 
+ABSL_FLAG(bool, player_heard_motion, ss2d::PlayerTracker::Options{}.heard_motion,
+          "perception: a heard report of a player moves his track to where his seen velocity "
+          "has taken him since and keeps that velocity (PlayerTracker::Options::heard_motion)");
+
 namespace ss2d {
 
 absl::Status ApplyTrackerFlags(PlayerTracker::Options& options) {
@@ -44,6 +48,7 @@ absl::Status ApplyTrackerFlags(PlayerTracker::Options& options) {
   if (options.role_fill_count < 0) {
     return absl::InvalidArgumentError("--player_role_fill must be >= 0");
   }
+  options.heard_motion = absl::GetFlag(FLAGS_player_heard_motion);
   return absl::OkStatus();
 }
 

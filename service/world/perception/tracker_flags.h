@@ -6,6 +6,7 @@
 //   --player_role_pull_after     PlayerTracker::Options::role_pull_after
 //   --player_role_name_gate      PlayerTracker::Options::role_name_gate
 //   --player_role_fill           PlayerTracker::Options::role_fill_count
+//   --player_heard_motion        PlayerTracker::Options::heard_motion
 // Each defaults to the Options default. Linking this library defines the
 // flags; call ApplyTrackerFlags after absl::ParseCommandLine.
 #ifndef SS2D_SERVICE_WORLD_PERCEPTION_TRACKER_FLAGS_H_

@@ -35,6 +35,13 @@ void Player(const PlayerState& p, Side our_side, std::string* out) {
   Num(g.y, out);
   out->append(",\"pos_count\":");
   Int(p.pos_count, out);
+  const Vector2D v = ToGlobal(p.vel, our_side);
+  out->append(",\"vx\":");
+  Num(v.x, out);
+  out->append(",\"vy\":");
+  Num(v.y, out);
+  out->append(",\"vel_count\":");
+  Int(p.vel_count, out);
   if (p.goalie) out->append(",\"goalie\":true");
   out->push_back('}');
 }

@@ -7,7 +7,8 @@
 //   {"cycle":N,"side":"l"|"r","unum":U,
 //    "self":{"x":..,"y":..,"body":..,"neck":..},
 //    "ball":{"x":..,"y":..,"vx":..,"vy":..,"pos_count":..},
-//    "players":[{"side":"l"|"r","unum":0 if unknown,"x":..,"y":..,"pos_count":..
+//    "players":[{"side":"l"|"r","unum":0 if unknown,"x":..,"y":..,"pos_count":..,
+//                "vx":..,"vy":..,"vel_count":..
 //                [,"goalie":true when seen as a goalie]},...],
 //    "truth":{ same "self"/"ball"/"players" members },   <- only with truth
 //    "decision":{"intent":"intercept","body":"dash 100 0",...}}  <- when given
