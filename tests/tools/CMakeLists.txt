@@ -12,3 +12,13 @@ ss2d_test(tools_test
     intercept_eval_test.cc
   DEPS ss2d_rcg ss2d_world_accuracy ss2d_intercept_eval ss2d_perception
   LABELS unit)
+
+# scripts/kick_outcomes.py (what came of our kicks, by intent) on a
+# constructed match.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME kick_outcomes_script
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/kick_outcomes_test.py
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(kick_outcomes_script PROPERTIES LABELS unit TIMEOUT 60)
+endif()
