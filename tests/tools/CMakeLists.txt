@@ -14,11 +14,17 @@ ss2d_test(tools_test
   LABELS unit)
 
 # scripts/kick_outcomes.py (what came of our kicks, by intent) on a
-# constructed match.
+# constructed match, and scripts/decision_agreement.py.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME kick_outcomes_script
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/kick_outcomes_test.py
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(kick_outcomes_script PROPERTIES LABELS unit TIMEOUT 60)
+  # scripts/decision_agreement.py (two world traces of one recording,
+  # decision by decision) on constructed traces.
+  add_test(NAME decision_agreement_script
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/decision_agreement_test.py
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(decision_agreement_script PROPERTIES LABELS unit TIMEOUT 60)
 endif()
