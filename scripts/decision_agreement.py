@@ -25,6 +25,7 @@ import argparse
 import collections
 import json
 import os
+import signal
 import sys
 
 
@@ -71,4 +72,5 @@ def main():
 
 
 if __name__ == "__main__":
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # quiet under | head
     main()

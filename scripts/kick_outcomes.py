@@ -30,6 +30,7 @@ import json
 import math
 import os
 import re
+import signal
 import sys
 
 PLAYER = re.compile(
@@ -167,4 +168,5 @@ def main():
 
 
 if __name__ == "__main__":
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # quiet under | head
     main()
