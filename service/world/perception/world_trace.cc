@@ -19,6 +19,14 @@ void Int(int v, std::string* out) {
   out->append(buf, static_cast<size_t>(n));
 }
 
+// `x_key` (the opening of a member, e.g. `,"vx":`) and v.x, then `y_key` and v.y.
+void XY(const char* x_key, const char* y_key, const Vector2D& v, std::string* out) {
+  out->append(x_key);
+  Num(v.x, out);
+  out->append(y_key);
+  Num(v.y, out);
+}
+
 const char* SideChar(Side s) { return s == Side::kRight ? "r" : "l"; }
 Side Other(Side s) { return s == Side::kRight ? Side::kLeft : Side::kRight; }
 
@@ -29,17 +37,10 @@ void Player(const PlayerState& p, Side our_side, std::string* out) {
   out->append(SideChar(side));
   out->append("\",\"unum\":");
   Int(p.unum, out);
-  out->append(",\"x\":");
-  Num(g.x, out);
-  out->append(",\"y\":");
-  Num(g.y, out);
+  XY(",\"x\":", ",\"y\":", g, out);
   out->append(",\"pos_count\":");
   Int(p.pos_count, out);
-  const Vector2D v = ToGlobal(p.vel, our_side);
-  out->append(",\"vx\":");
-  Num(v.x, out);
-  out->append(",\"vy\":");
-  Num(v.y, out);
+  XY(",\"vx\":", ",\"vy\":", ToGlobal(p.vel, our_side), out);
   out->append(",\"vel_count\":");
   Int(p.vel_count, out);
   if (p.goalie) out->append(",\"goalie\":true");
@@ -49,25 +50,13 @@ void Player(const PlayerState& p, Side our_side, std::string* out) {
 // The "self", "ball" and "players" members of `s`.
 void Members(const WorldState& s, std::string* out) {
   const Side side = s.our_side;
-  const Vector2D me = ToGlobal(s.self.pos, side);
-  out->append("\"self\":{\"x\":");
-  Num(me.x, out);
-  out->append(",\"y\":");
-  Num(me.y, out);
+  XY("\"self\":{\"x\":", ",\"y\":", ToGlobal(s.self.pos, side), out);
   out->append(",\"body\":");
   Num(AngleToGlobal(s.self.body, side), out);
   out->append(",\"neck\":");
   Num(s.self.neck, out);
-  const Vector2D b = ToGlobal(s.ball.pos, side);
-  const Vector2D bv = ToGlobal(s.ball.vel, side);
-  out->append("},\"ball\":{\"x\":");
-  Num(b.x, out);
-  out->append(",\"y\":");
-  Num(b.y, out);
-  out->append(",\"vx\":");
-  Num(bv.x, out);
-  out->append(",\"vy\":");
-  Num(bv.y, out);
+  XY("},\"ball\":{\"x\":", ",\"y\":", ToGlobal(s.ball.pos, side), out);
+  XY(",\"vx\":", ",\"vy\":", ToGlobal(s.ball.vel, side), out);
   out->append(",\"pos_count\":");
   Int(s.ball.pos_count, out);
   out->append("},\"players\":[");
