@@ -7,9 +7,8 @@
 //
 // A show holds what the server's fullstate holds for the ball and the
 // players (global frame: positions, velocities, body and neck angles,
-// types, stamina, goalie / tackle / kick / foul flags); the counters, view
-// and arm of the receiving player are not filled (the ground-truth world
-// model uses none of them). Pure function; thread-safe.
+// types, stamina, goalie / tackle / kick / foul flags); the counters, view,
+// arm and score are not filled (the truth parts use none of them). Pure function; thread-safe.
 #ifndef SS2D_TOOLS_REPLAY_RCG_FULLSTATE_H_
 #define SS2D_TOOLS_REPLAY_RCG_FULLSTATE_H_
 

@@ -9,8 +9,8 @@
 //
 // --truth_rcg gives the recorded match's ground truth (its .rcg) so that
 // --decide_on_truth (ss2d-brain's research ablation, TruthParts) applies
-// offline: the identical shares then say how many decisions those parts
-// of the truth change.
+// offline (a match recorded with fullstate on needs no .rcg): the identical
+// shares then say how many decisions those parts of the truth change.
 // PATH: a .ss2drec file or a directory of them. Exit codes: 0 done; 1 a
 // recording could not be read or replayed (one line each on stderr says
 // why); 2 bad flags; 3 with --expect_identical, some decision differed.
@@ -52,8 +52,9 @@ ABSL_FLAG(std::string, truth_rcg, "",
           "the recorded match's .rcg: each replayed request gets that cycle's fullstate (for "
           "--decide_on_truth)");
 ABSL_FLAG(std::string, decide_on_truth, "",
-          "with --truth_rcg: the parts of the truth the replayed decisions use (ss2d-brain's "
-          "--decide_on_truth)");
+          "the parts of the truth the replayed decisions use (ss2d-brain's --decide_on_truth): "
+          "from --truth_rcg, or from the recording's own fullstate messages when its match "
+          "had fullstate on");
 ABSL_FLAG(bool, expect_identical, false, "exit 3 unless every decision equals the recorded one");
 ABSL_FLAG(bool, allow_truncated, false,
           "replay the complete entries of a recording cut mid-entry instead of refusing it");
@@ -201,9 +202,6 @@ int main(int argc, char** argv) {
     }
     truth_log = *std::move(read);
     options.truth_log = &truth_log;
-  } else if (truth_parts->any()) {
-    std::fprintf(stderr, "ss2d-replay: --decide_on_truth needs --truth_rcg\n");
-    return 2;
   }
   if (!options.world_trace_dir.empty()) {
     std::error_code error;

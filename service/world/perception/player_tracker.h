@@ -99,9 +99,10 @@ class PlayerTracker {
     // and keeps its velocity (the report is `age` cycles old and says
     // nothing of motion). Off: the track takes the reported position as is
     // and its velocity becomes unknown (zero), so a moving player falls
-    // behind. (The players we held 1-2 cycles after a see, moving, were 0.3
-    // / 0.8 m behind where they ran on (median, fill1 m01, docs/TEAM.md
-    // "Session 30").)
+    // behind. (Moving opponents 1 / 2 cycles after a see were 0.4 / 0.8 m
+    // behind along their run, mostly for want of a seen velocity beyond
+    // 20 m; with this on, those 2 cycles unseen 0.93 m off instead of 1.03,
+    // p50, replaying fill1 m01: docs/TEAM.md "Session 30".)
     bool heard_motion = false;
     double heard_motion_gate = 2.5;
     RoleModel::Options roles;

@@ -62,8 +62,9 @@ std::string TruthParts::ToString() const {
     if (this->*p.field) names.push_back(p.name);
   }
   if (tracked_min_count > 0) names.push_back(absl::StrCat("tracked_min_count=", tracked_min_count));
-  if (tracked_max_count >= 0)
+  if (tracked_max_count >= 0) {
     names.push_back(absl::StrCat("tracked_max_count=", tracked_max_count));
+  }
   if (tracked_max_ball_dist > 0.0) {
     names.push_back(absl::StrCat("tracked_max_ball_dist=", tracked_max_ball_dist));
   }
