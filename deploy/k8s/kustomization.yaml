@@ -95,6 +95,8 @@ configMapGenerator:
       - strategies/rules_receivers10.textproto
       - strategies/rules_no_staleness.textproto
       - strategies/rules_no_charges.textproto
+      - strategies/rules_escape_half.textproto
+      - strategies/rules_view_opponents.textproto
       - strategies/rules_view_fresh_players.textproto
       - strategies/rules_s24.textproto
       - strategies/rules_support_near.textproto
