@@ -59,15 +59,6 @@ ABSL_FLAG(std::string, strategy_dir, "",
           "compiled-in strategies only");
 ABSL_FLAG(absl::Duration, strategy_poll, absl::Seconds(2),
           "how often --strategy_dir is checked for changed files; 0: only on ReloadStrategies");
-ABSL_FLAG(
-    std::string, decide_on_truth, "",
-    "research ablation: the parts (self, ball, teammates, opponents, opponent_types, "
-    "tracked_teammates, tracked_opponents, missing_teammates, missing_opponents, "
-    "fresh_teammates, fresh_opponents, numbered_teammates, numbered_opponents, "
-    "motion_teammates, motion_opponents or all; scopes of tracked_* and motion_*: "
-    "tracked_min_count=N, tracked_max_count=N, tracked_max_ball_dist=D) of "
-    "the server's fullstate that perception-mode sessions decide on instead of their estimate; "
-    "needs server::fullstate_l/_r on and proxies without --fullstate");
 ABSL_FLAG(bool, health, true, "serve grpc.health.v1.Health");
 ABSL_FLAG(bool, reflection, true, "serve gRPC server reflection");
 ABSL_FLAG(absl::Duration, shutdown_grace, absl::Seconds(2),
@@ -123,22 +114,15 @@ int main(int argc, char** argv) {
   }
   ss2d::serving::SessionFactories factories = ss2d::serving::DefaultSessionFactories();
   factories.world_trace_dir = absl::GetFlag(FLAGS_world_trace);
-  absl::StatusOr<ss2d::TruthParts> truth =
-      ss2d::ParseTruthParts(absl::GetFlag(FLAGS_decide_on_truth));
-  if (!truth.ok()) {
-    std::fprintf(stderr, "ss2d-brain: --decide_on_truth: %s\n", truth.status().ToString().c_str());
-    return 1;
-  }
   ss2d::PerceptionWorldModel::Options perception;
-  perception.decide_on_truth = *truth;
-  if (absl::Status status = ss2d::ApplyTrackerFlags(perception.players); !status.ok()) {
+  if (absl::Status status = ss2d::ApplyPerceptionFlags(perception); !status.ok()) {
     std::fprintf(stderr, "ss2d-brain: %s\n", std::string(status.message()).c_str());
     return 1;
   }
   factories.world_model = ss2d::serving::WorldModelFactoryWith(perception);
-  if (truth->any()) {
+  if (const ss2d::TruthParts& truth = perception.decide_on_truth; truth.any()) {
     std::fprintf(stderr, "ss2d-brain: ablation: perception sessions decide on the true %s\n",
-                 truth->ToString().c_str());
+                 truth.ToString().c_str());
   }
   factories.record_dir = record_dir;
   absl::StatusOr<std::unique_ptr<ss2d::serving::BrainServer>> server =

@@ -31,7 +31,6 @@
 #include "service/serving/session_recorder.h"
 #include "service/strategy/strategy_files.h"
 #include "service/world/perception/tracker_flags.h"
-#include "service/world/perception/truth_substitution.h"
 #include "tools/rcg_reader.h"
 #include "tools/replay/replayer.h"
 
@@ -51,10 +50,6 @@ ABSL_FLAG(std::string, world_trace, "",
 ABSL_FLAG(std::string, truth_rcg, "",
           "the recorded match's .rcg: each replayed request gets that cycle's fullstate (for "
           "--decide_on_truth)");
-ABSL_FLAG(std::string, decide_on_truth, "",
-          "the parts of the truth the replayed decisions use (ss2d-brain's --decide_on_truth): "
-          "from --truth_rcg, or from the recording's own fullstate messages when its match "
-          "had fullstate on");
 ABSL_FLAG(bool, expect_identical, false, "exit 3 unless every decision equals the recorded one");
 ABSL_FLAG(bool, allow_truncated, false,
           "replay the complete entries of a recording cut mid-entry instead of refusing it");
@@ -180,18 +175,10 @@ int main(int argc, char** argv) {
     strategy_files = *std::move(opened);
   }
   options.world_trace_dir = absl::GetFlag(FLAGS_world_trace);
-  if (absl::Status status = ss2d::ApplyTrackerFlags(options.perception.players); !status.ok()) {
+  if (absl::Status status = ss2d::ApplyPerceptionFlags(options.perception); !status.ok()) {
     std::fprintf(stderr, "ss2d-replay: %s\n", std::string(status.message()).c_str());
     return 2;
   }
-  absl::StatusOr<ss2d::TruthParts> truth_parts =
-      ss2d::ParseTruthParts(absl::GetFlag(FLAGS_decide_on_truth));
-  if (!truth_parts.ok()) {
-    std::fprintf(stderr, "ss2d-replay: --decide_on_truth: %s\n",
-                 std::string(truth_parts.status().message()).c_str());
-    return 2;
-  }
-  options.perception.decide_on_truth = *truth_parts;
   ss2d::rcg::Log truth_log;
   if (const std::string path = absl::GetFlag(FLAGS_truth_rcg); !path.empty()) {
     absl::StatusOr<ss2d::rcg::Log> read = ss2d::rcg::ReadRcgFile(path);

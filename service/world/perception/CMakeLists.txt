@@ -10,7 +10,8 @@
 #   truth_substitution      research ablation: decide on parts of the ground truth
 #   perception_world_model  the WorldModel combining them
 #   world_trace             JSON-lines trace of the estimate (and truth)
-#   tracker_flags           the tracker's flags, shared by ss2d-brain and ss2d-replay
+#   tracker_flags           the perception flags (tracker, --decide_on_truth), shared by
+#                           ss2d-brain and ss2d-replay
 #                           (own library: only binaries link absl::flags)
 ss2d_library(ss2d_perception
   SRCS

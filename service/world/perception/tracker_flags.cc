@@ -1,6 +1,8 @@
 #include "service/world/perception/tracker_flags.h"
 
 #include "absl/flags/flag.h"
+#include "absl/strings/str_cat.h"
+#include "service/world/perception/truth_substitution.h"
 
 ABSL_FLAG(int, player_sustain_vel_cycles, ss2d::PlayerTracker::Options{}.sustain_vel_cycles,
           "perception: cycles an unseen player is taken to dash on at its last seen velocity "
@@ -24,6 +26,16 @@ ABSL_FLAG(int, player_role_fill, ss2d::PlayerTracker::Options{}.role_fill_count,
 ABSL_FLAG(bool, player_heard_motion, ss2d::PlayerTracker::Options{}.heard_motion,
           "perception: a heard report of a player moves his track to where his seen velocity "
           "has taken him since and keeps that velocity (PlayerTracker::Options::heard_motion)");
+
+ABSL_FLAG(std::string, decide_on_truth, "",
+          "research ablation: the parts (self, ball, teammates, opponents, opponent_types, "
+          "tracked_teammates, tracked_opponents, missing_teammates, missing_opponents, "
+          "fresh_teammates, fresh_opponents, numbered_teammates, numbered_opponents, "
+          "motion_teammates, motion_opponents or all; scopes of tracked_* and motion_*: "
+          "tracked_min_count=N, tracked_max_count=N, tracked_max_ball_dist=D) of the ground "
+          "truth that perception-mode sessions decide on instead of their estimate: the "
+          "server's fullstate (ss2d-brain: server::fullstate_l/_r on, proxies without "
+          "--fullstate) or, in ss2d-replay, --truth_rcg's game log");
 
 namespace ss2d {
 
@@ -49,6 +61,17 @@ absl::Status ApplyTrackerFlags(PlayerTracker::Options& options) {
     return absl::InvalidArgumentError("--player_role_fill must be >= 0");
   }
   options.heard_motion = absl::GetFlag(FLAGS_player_heard_motion);
+  return absl::OkStatus();
+}
+
+absl::Status ApplyPerceptionFlags(PerceptionWorldModel::Options& options) {
+  if (absl::Status status = ApplyTrackerFlags(options.players); !status.ok()) return status;
+  absl::StatusOr<TruthParts> truth = ParseTruthParts(absl::GetFlag(FLAGS_decide_on_truth));
+  if (!truth.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--decide_on_truth: ", truth.status().message()));
+  }
+  options.decide_on_truth = *truth;
   return absl::OkStatus();
 }
 
