@@ -6,6 +6,7 @@ ss2d_test(world_perception_test
     self_localizer_test.cc
     trackers_test.cc
     role_model_test.cc
+    motion_model_test.cc
     say_codec_test.cc
     replay_test.cc
     ball_filter_test.cc

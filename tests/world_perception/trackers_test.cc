@@ -554,6 +554,67 @@ TEST_F(PlayerTrackerTest, HeardReportsOfAMovingPlayerKeepHisMotionWhenAsked) {
   }
 }
 
+// Options::learned_motion: an opponent running at the ball, seen every few
+// cycles from afar (no velocity in the see), is put where his run has taken
+// him once the fit has learned from his re-sightings; without it his track
+// stands where he was seen.
+TEST_F(PlayerTrackerTest, LearnedMotionPutsAnUnseenPlayerWhereHisRunTookHim) {
+  for (const bool learned : {false, true}) {
+    PlayerTracker::Options options;
+    options.learned_motion = learned;
+    options.motion.min_samples = 20;
+    options.motion.refit_interval = 5;
+    options.role_pull = 0.0;
+    PlayerTracker tracker(options);
+    tracker.Reset("Us", 4);
+    const Vector2D ball(30.0, 0.0);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> y(-20.0, 20.0);
+    std::uniform_int_distribution<int> gap(3, 8);
+    double err = 0.0;
+    int runs = 0;
+    // Each run: #5 starts 25 m from the ball and closes at 0.5 m a cycle,
+    // seen at the start and `gap` cycles later, when the error is taken
+    // (before that see) once the fit has 20 runs to learn from.
+    for (int r = 0; r < 40; ++r) {
+      const Vector2D start(5.0, y(rng));
+      const Vector2D dir = (ball - start).WithLength(1.0);
+      const int cycles = gap(rng);
+      Vector2D pos = start;
+      for (int c = 0; c <= cycles; ++c) {
+        if (c == 0 || c == cycles) {
+          if (c == cycles && r >= 25) {
+            const PlayerState* five = Find(tracker.opponents(), 5);
+            ASSERT_NE(five, nullptr);
+            EXPECT_EQ(five->pos_count, cycles);
+            err += five->pos.Dist(pos);
+            ++runs;
+          }
+          brain::v1::See see;
+          synth_.AddPlayer(me_, {pos, {}}, "Them", 5, true, 0, &see);
+          see.mutable_players(0)->clear_dist_change();  // too far for a velocity
+          see.mutable_players(0)->clear_dir_change();
+          tracker.OnSee(see, me_.pos, 0.0, {}, 360.0, sp_, &ball);
+        }
+        if (c < cycles) {
+          tracker.Predict(sp_, true, &ball);
+          pos += dir * 0.5;
+        }
+      }
+      // Back to the start before the next run (a kick-off, say).
+      tracker.Predict(sp_, true, &ball);
+    }
+    err /= runs;
+    if (learned) {
+      EXPECT_GE(tracker.motion(1).samples(), 39);
+      EXPECT_LT(err, 0.6);
+    } else {
+      EXPECT_EQ(tracker.motion(1).samples(), 0);
+      EXPECT_GT(err, 2.0);  // 1.5-4 m runs, standing still
+    }
+  }
+}
+
 // --- the whole model ------------------------------------------------------
 
 brain::v1::Hello MakeHello(brain::v1::Side side, int unum) {

@@ -5,6 +5,7 @@
 #   self_model              own state: sense_body, dead reckoning
 #   ball_tracker            ball from (b), say messages and prediction
 #   role_model              a team's positions as a function of the ball, learned
+#   motion_model            an unseen player's run since his last sighting, learned
 #   player_tracker          teammates/opponents tracks and matching
 #   say_codec               our compact say messages (<= 10 chars)
 #   truth_substitution      research ablation: decide on parts of the ground truth
@@ -21,6 +22,7 @@ ss2d_library(ss2d_perception
     ball_tracker.cc
     log_quantizer.cc
     role_model.cc
+    motion_model.cc
     player_tracker.cc
     say_codec.cc
     truth_substitution.cc

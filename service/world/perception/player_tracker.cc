@@ -29,15 +29,32 @@ void PlayerTracker::Reset(std::string_view our_team, int our_unum) {
     matched_[t].clear();
     matched_[t].reserve(kCapacity);
     roles_[t].Reset();
+    motion_[t].Reset();
+    anchors_[t] = {};
   }
+  ball_known_ = {};
+  ball_head_ = 0;
 }
 
 void PlayerTracker::Predict(const ServerParam& sp, bool moving, const Vector2D* role_ball) {
   const bool pull = moving && role_ball != nullptr && options_.role_pull > 0.0;
   player_decay_ = sp.player_decay;
+  if (options_.learned_motion) {
+    ball_head_ = (ball_head_ + 1) % kBallHistory;
+    ball_known_[static_cast<size_t>(ball_head_)] = role_ball != nullptr;
+    if (role_ball != nullptr) ball_history_[static_cast<size_t>(ball_head_)] = *role_ball;
+    for (auto& team : anchors_) {
+      for (Anchor& a : team) {
+        if (a.valid && ++a.age > options_.learned_motion_max) a.valid = false;
+      }
+    }
+  }
   for (int t = 0; t < 2; ++t) {
     for (PlayerState& p : tracks_[t]) {
-      if (!moving) {
+      if (moving && role_ball != nullptr && options_.learned_motion &&
+          PredictByMotion(t, p, *role_ball)) {
+        // placed by the fit
+      } else if (!moving) {
         p.vel = Vector2D();
       } else if (p.vel_count < options_.sustain_vel_cycles && sp.player_decay > 0.0) {
         // A player dashing on at a steady speed: the seen velocity is the
@@ -59,6 +76,38 @@ void PlayerTracker::Predict(const ServerParam& sp, bool moving, const Vector2D* 
       if (p.pos_count < 1000) ++p.pos_count;
       if (p.vel_count < 1000) ++p.vel_count;
       if (p.body_count < 1000) ++p.body_count;
+    }
+  }
+}
+
+bool PlayerTracker::PredictByMotion(int team, PlayerState& p, const Vector2D& ball) {
+  if (p.unum < 1 || p.unum > 11) return false;
+  const Anchor& a = anchors_[team][static_cast<size_t>(p.unum)];
+  // The anchor is this track's last sighting when its age is the track's
+  // count after this step.
+  if (!a.valid || a.age != p.pos_count + 1 || a.age < options_.learned_motion_after) return false;
+  const std::optional<Vector2D> pos = motion_[team].Predict(p.unum, a.sighting, ball, a.age);
+  if (!pos) return false;
+  p.vel = (*pos - p.pos) * player_decay_;
+  p.pos = *pos;
+  return true;
+}
+
+void PlayerTracker::LearnMotion(const Vector2D* ball) {
+  for (int t = 0; t < 2; ++t) {
+    for (const PlayerState& p : tracks_[t]) {
+      if (p.pos_count != 0 || p.unum < 1 || p.unum > 11) continue;
+      Anchor& a = anchors_[t][static_cast<size_t>(p.unum)];
+      if (ball == nullptr) {
+        a.valid = false;
+        continue;
+      }
+      if (a.valid && a.age >= 2) motion_[t].Add(p.unum, a.sighting, *ball, a.age, p.pos);
+      a.valid = true;
+      a.age = 0;
+      a.sighting.pos = p.pos;
+      a.sighting.vel = p.vel_count == 0 ? p.vel : Vector2D();
+      a.sighting.ball = *ball;
     }
   }
 }
@@ -143,6 +192,18 @@ void PlayerTracker::OnHeard(int team, int unum, const Vector2D& pos, int age) {
   PlayerState& t = tracks[static_cast<size_t>(idx)];
   t.ours = team == 0;
   t.unum = unum;
+  if (options_.learned_motion) {
+    // The report is the anchor of the fit's runs from now on, with the ball
+    // where it was `age` steps ago.
+    Anchor& a = anchors_[team][static_cast<size_t>(unum)];
+    const size_t at =
+        static_cast<size_t>(((ball_head_ - age) % kBallHistory + kBallHistory) % kBallHistory);
+    a.valid = age >= 0 && age < kBallHistory && ball_known_[at];
+    a.age = age;
+    a.sighting.pos = pos;
+    a.sighting.vel = Vector2D();
+    a.sighting.ball = ball_history_[at];
+  }
   if (options_.heard_motion && t.vel_count < options_.sustain_vel_cycles && player_decay_ > 0.0) {
     // Where the report's player has run on since, at his seen velocity (as
     // Predict moves him).
@@ -297,6 +358,7 @@ void PlayerTracker::OnSee(const brain::v1::See& see, const Vector2D& self_pos, d
   }
 
   if (role_ball != nullptr && options_.role_name_gate > 0.0) NameByRoles(*role_ball);
+  if (options_.learned_motion) LearnMotion(role_ball);
 
   // Drop stale tracks and tracks the see should have shown.
   const double half_view = view_angle * 0.5;

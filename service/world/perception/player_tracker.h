@@ -27,11 +27,13 @@
 #ifndef SS2D_SERVICE_WORLD_PERCEPTION_PLAYER_TRACKER_H_
 #define SS2D_SERVICE_WORLD_PERCEPTION_PLAYER_TRACKER_H_
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "service/params/server_param.h"
+#include "service/world/perception/motion_model.h"
 #include "service/world/perception/role_model.h"
 #include "service/world/world_state.h"
 #include "ss2d/brain/v1/sensors.pb.h"
@@ -105,12 +107,25 @@ class PlayerTracker {
     // p50, replaying fill1 m01: docs/TEAM.md "Session 30".)
     bool heard_motion = false;
     double heard_motion_gate = 2.5;
+    // Learned motion: each team's MotionModel learns from this match's
+    // re-sightings of named players (seen again 2..learned_motion_max
+    // cycles after a sighting with the ball known); a named player unseen
+    // for learned_motion_after..learned_motion_max cycles is then put where
+    // the fit says his run has taken him, with the ball where Predict is
+    // told it is, instead of running on at his velocity and the role pull
+    // (which take over after learned_motion_max). Off: nothing is learned.
+    bool learned_motion = false;
+    int learned_motion_after = 3;
+    int learned_motion_max = 15;
+    MotionModel::Options motion;
     RoleModel::Options roles;
   };
 
   PlayerTracker() : PlayerTracker(Options{}) {}
   explicit PlayerTracker(const Options& options)
-      : options_(options), roles_{RoleModel(options.roles), RoleModel(options.roles)} {}
+      : options_(options),
+        roles_{RoleModel(options.roles), RoleModel(options.roles)},
+        motion_{MotionModel(options.motion), MotionModel(options.motion)} {}
 
   // `our_team`: the hello's team name; `our_unum`: self (never tracked).
   void Reset(std::string_view our_team, int our_unum);
@@ -127,6 +142,8 @@ class PlayerTracker {
   void LearnRoles(const Vector2D& ball);
   // [0] our team's roles, [1] theirs.
   const RoleModel& roles(int team) const { return roles_[team]; }
+  // [0] our team's motion fit, [1] theirs (Options::learned_motion).
+  const MotionModel& motion(int team) const { return motion_[team]; }
 
   // `self_pos`, `face`, `self_vel` in our frame; `view_angle` the full view
   // cone width in degrees (60 / 120 / 180); `role_ball` as for Predict
@@ -159,6 +176,19 @@ class PlayerTracker {
 
  private:
   void OnHeard(int team, int unum, const Vector2D& pos, int age);
+  // A named player's last sighting, for Options::learned_motion.
+  struct Anchor {
+    bool valid = false;
+    MotionModel::Sighting sighting;
+    int age = 0;  // Predict steps since
+  };
+  static constexpr int kBallHistory = 32;
+  // Options::learned_motion after a see: a sample for each named player
+  // seen again, and his new anchor.
+  void LearnMotion(const Vector2D* ball);
+  // Options::learned_motion in Predict: moves `p` (team `team`) by the fit
+  // when it applies; false when it does not.
+  bool PredictByMotion(int team, PlayerState& p, const Vector2D& ball);
   // Options::role_name_gate for the anonymous tracks seen this see.
   void NameByRoles(const Vector2D& ball);
   // Index of the best unmatched track of `team` for `pos`, or -1.
@@ -173,6 +203,13 @@ class PlayerTracker {
   std::vector<PlayerState> tracks_[2];
   std::vector<char> matched_[2];
   RoleModel roles_[2];
+  MotionModel motion_[2];
+  std::array<Anchor, 12> anchors_[2];
+  // The ball Predict was told of, the last kBallHistory steps (newest at
+  // ball_head_); unknown where ball_known_ is false.
+  std::array<Vector2D, kBallHistory> ball_history_{};
+  std::array<bool, kBallHistory> ball_known_{};
+  int ball_head_ = 0;
   double player_decay_ = 0.4;  // of the last Predict (Options::heard_motion)
 };
 

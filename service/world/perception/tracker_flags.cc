@@ -27,6 +27,20 @@ ABSL_FLAG(bool, player_heard_motion, ss2d::PlayerTracker::Options{}.heard_motion
           "perception: a heard report of a player moves his track to where his seen velocity "
           "has taken him since and keeps that velocity (PlayerTracker::Options::heard_motion)");
 
+ABSL_FLAG(bool, player_learned_motion, ss2d::PlayerTracker::Options{}.learned_motion,
+          "perception: a named player unseen for --player_learned_motion_after.."
+          "--player_learned_motion_max cycles is put where his run since his last sighting has "
+          "taken him, by a fit learned online from this match's re-sightings "
+          "(PlayerTracker::Options::learned_motion, MotionModel)");
+ABSL_FLAG(int, player_learned_motion_after, ss2d::PlayerTracker::Options{}.learned_motion_after,
+          "perception: cycles unseen before --player_learned_motion applies");
+ABSL_FLAG(int, player_learned_motion_max, ss2d::PlayerTracker::Options{}.learned_motion_max,
+          "perception: cycles unseen after which --player_learned_motion hands over to the "
+          "velocity and the role pull");
+ABSL_FLAG(bool, player_learned_motion_per_player, ss2d::PlayerTracker::Options{}.motion.per_player,
+          "perception: --player_learned_motion fits each uniform number's runs besides the "
+          "team's (MotionModel::Options::per_player)");
+
 ABSL_FLAG(std::string, decide_on_truth, "",
           "research ablation: the parts (self, ball, teammates, opponents, opponent_types, "
           "tracked_teammates, tracked_opponents, missing_teammates, missing_opponents, "
@@ -61,6 +75,15 @@ absl::Status ApplyTrackerFlags(PlayerTracker::Options& options) {
     return absl::InvalidArgumentError("--player_role_fill must be >= 0");
   }
   options.heard_motion = absl::GetFlag(FLAGS_player_heard_motion);
+  options.learned_motion = absl::GetFlag(FLAGS_player_learned_motion);
+  options.learned_motion_after = absl::GetFlag(FLAGS_player_learned_motion_after);
+  options.learned_motion_max = absl::GetFlag(FLAGS_player_learned_motion_max);
+  options.motion.per_player = absl::GetFlag(FLAGS_player_learned_motion_per_player);
+  if (options.learned_motion_after < 1 ||
+      options.learned_motion_max < options.learned_motion_after) {
+    return absl::InvalidArgumentError(
+        "--player_learned_motion_after must be >= 1 and --player_learned_motion_max >= it");
+  }
   return absl::OkStatus();
 }
 
