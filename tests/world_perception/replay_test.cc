@@ -388,7 +388,24 @@ TEST(TruthPartsTest, TrackedScopesLimitTheTruthToStaleOrNearPlayers) {
   EXPECT_EQ(est.opponents[1].pos.y, 14.0);
   EXPECT_EQ(near->ToString(), "tracked_opponents,motion_opponents,tracked_max_ball_dist=15");
 
-  for (const char* bad : {"tracked_min_count=x", "tracked_max_count=-1", "tracked_reach=3"}) {
+  // By the size of the error: #4 is 1.4 m off, #9 5 m.
+  absl::StatusOr<TruthParts> wrong = ParseTruthParts("tracked_opponents,tracked_min_err=2");
+  ASSERT_TRUE(wrong.ok());
+  est = estimate();
+  ASSERT_TRUE(SubstituteTruth(truth, *wrong, est));
+  EXPECT_EQ(est.opponents[0].pos.y, 1.0);
+  EXPECT_EQ(est.opponents[1].pos.x, 30.0);
+  EXPECT_EQ(wrong->ToString(), "tracked_opponents,tracked_min_err=2");
+  absl::StatusOr<TruthParts> close = ParseTruthParts("tracked_opponents,tracked_max_err=2");
+  ASSERT_TRUE(close.ok());
+  est = estimate();
+  ASSERT_TRUE(SubstituteTruth(truth, *close, est));
+  EXPECT_EQ(est.opponents[0].pos.y, 0.0);
+  EXPECT_EQ(est.opponents[1].pos.x, 27.0);
+  EXPECT_EQ(close->ToString(), "tracked_opponents,tracked_max_err=2");
+
+  for (const char* bad :
+       {"tracked_min_count=x", "tracked_max_count=-1", "tracked_reach=3", "tracked_min_err=-2"}) {
     absl::StatusOr<TruthParts> parsed = ParseTruthParts(bad);
     ASSERT_FALSE(parsed.ok()) << bad;
     EXPECT_EQ(parsed.status().code(), absl::StatusCode::kInvalidArgument);

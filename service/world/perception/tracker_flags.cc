@@ -46,7 +46,8 @@ ABSL_FLAG(std::string, decide_on_truth, "",
           "tracked_teammates, tracked_opponents, missing_teammates, missing_opponents, "
           "fresh_teammates, fresh_opponents, numbered_teammates, numbered_opponents, "
           "motion_teammates, motion_opponents or all; scopes of tracked_* and motion_*: "
-          "tracked_min_count=N, tracked_max_count=N, tracked_max_ball_dist=D) of the ground "
+          "tracked_min_count=N, tracked_max_count=N, tracked_max_ball_dist=D, tracked_min_err=D, "
+          "tracked_max_err=D) of the ground "
           "truth that perception-mode sessions decide on instead of their estimate: the "
           "server's fullstate (ss2d-brain: server::fullstate_l/_r on, proxies without "
           "--fullstate) or, in ss2d-replay, --truth_rcg's game log");

@@ -68,6 +68,8 @@ std::string TruthParts::ToString() const {
   if (tracked_max_ball_dist > 0.0) {
     names.push_back(absl::StrCat("tracked_max_ball_dist=", tracked_max_ball_dist));
   }
+  if (tracked_min_err > 0.0) names.push_back(absl::StrCat("tracked_min_err=", tracked_min_err));
+  if (tracked_max_err >= 0.0) names.push_back(absl::StrCat("tracked_max_err=", tracked_max_err));
   return absl::StrJoin(names, ",");
 }
 
@@ -95,10 +97,15 @@ absl::StatusOr<TruthParts> ParseTruthParts(std::string_view text) {
         parts.tracked_max_count = static_cast<int>(number);
       } else if (key == "tracked_max_ball_dist") {
         parts.tracked_max_ball_dist = number;
+      } else if (key == "tracked_min_err") {
+        parts.tracked_min_err = number;
+      } else if (key == "tracked_max_err") {
+        parts.tracked_max_err = number;
       } else {
-        return absl::InvalidArgumentError(absl::StrCat(
-            "truth scope '", key,
-            "': expected tracked_min_count, tracked_max_count or tracked_max_ball_dist"));
+        return absl::InvalidArgumentError(
+            absl::StrCat("truth scope '", key,
+                         "': expected tracked_min_count, tracked_max_count, "
+                         "tracked_max_ball_dist, tracked_min_err or tracked_max_err"));
       }
       continue;
     }
@@ -136,11 +143,17 @@ bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldStat
     return parts.tracked_max_ball_dist <= 0.0 ||
            p.pos.Dist(state.ball.pos) <= parts.tracked_max_ball_dist;
   };
-  auto true_places = [&in_scope](const std::vector<PlayerState>& true_players,
-                                 std::vector<PlayerState>& players, bool with_pos) {
+  auto error_in_scope = [&parts](const PlayerState& p, const PlayerState& t) {
+    const double err = p.pos.Dist(t.pos);
+    return err >= parts.tracked_min_err &&
+           (parts.tracked_max_err < 0.0 || err <= parts.tracked_max_err);
+  };
+  auto true_places = [&in_scope, &error_in_scope](const std::vector<PlayerState>& true_players,
+                                                  std::vector<PlayerState>& players,
+                                                  bool with_pos) {
     for (PlayerState& p : players) {
       if (!in_scope(p)) continue;
-      if (const PlayerState* t = TruePlayerOf(p, true_players)) {
+      if (const PlayerState* t = TruePlayerOf(p, true_players); t && error_in_scope(p, *t)) {
         if (with_pos) p.pos = t->pos;
         p.vel = t->vel;
         p.body = t->body;

@@ -44,7 +44,10 @@
 //   tracked_max_ball_dist=D  only players within D metres of the
 //              decision's ball (the estimate's, or the true one with
 //              `ball`; default 0: any distance)
-// so the cost of the error can be split by staleness and by place.
+//   tracked_min_err=D  only players whose estimated place is D metres or
+//              more from the true player he stands for (default 0)
+//   tracked_max_err=D  only players within D metres of him (default: any)
+// so the cost of the error can be split by staleness, by place and by size.
 // The offside and defense lines are then computed from the substituted state.
 // The substitution happens only when the truth is of the same cycle as the
 // estimate; otherwise the estimate is left alone.
@@ -84,6 +87,8 @@ struct TruthParts {
   int tracked_min_count = 0;
   int tracked_max_count = -1;          // -1: no upper bound
   double tracked_max_ball_dist = 0.0;  // 0: any distance
+  double tracked_min_err = 0.0;
+  double tracked_max_err = -1.0;  // -1: no upper bound
 
   bool any() const {
     return self || ball || teammates || opponents || opponent_types || tracked_teammates ||
