@@ -114,8 +114,13 @@ class PlayerTracker {
     // the fit says his run has taken him, with the ball where Predict is
     // told it is, instead of running on at his velocity and the role pull
     // (which take over after learned_motion_max). Off: nothing is learned.
-    bool learned_motion = false;
-    int learned_motion_after = 3;
+    // (Session 31, replaying a recorded match against its .rcg: the
+    // opponents unseen 3-5 / 6-10 cycles 0.90 / 1.96 m off, p50, instead of
+    // 1.16 / 2.53; against helios-base 19-42 in 20 matches, -1.15 +- 0.41
+    // a match, against the default's 10-53 in 20 on the same binaries, -2.15
+    // +- 0.41: docs/TEAM.md "Session 31".)
+    bool learned_motion = true;
+    int learned_motion_after = 2;
     int learned_motion_max = 15;
     MotionModel::Options motion;
     RoleModel::Options roles;
