@@ -4,6 +4,7 @@
 #   self_localizer          position and face from one see
 #   self_model              own state: sense_body, dead reckoning
 #   ball_tracker            ball from (b), say messages and prediction
+#   ridge_fit               the online ridge regression behind the two learned models
 #   role_model              a team's positions as a function of the ball, learned
 #   motion_model            an unseen player's run since his last sighting, learned
 #   player_tracker          teammates/opponents tracks and matching

@@ -33,8 +33,8 @@
 #include <array>
 #include <optional>
 
-#include "Eigen/Dense"
 #include "service/geom/vector2d.h"
+#include "service/world/perception/ridge_fit.h"
 
 namespace ss2d {
 
@@ -75,22 +75,13 @@ class MotionModel {
   std::optional<Vector2D> Predict(int unum, const Sighting& from, const Vector2D& ball_now,
                                   int cycles) const;
   // Samples of the team's fit, or of `unum`'s own.
-  int samples() const { return fits_[0].n; }
+  int samples() const { return fits_[0].samples(); }
   int samples(int unum) const;
 
  private:
-  using Features = Eigen::Matrix<double, kFeatures, 1>;
-  struct Fit {
-    Eigen::Matrix<double, kFeatures, kFeatures> xtx;
-    Eigen::Matrix<double, kFeatures, 2> xty;
-    Eigen::Matrix<double, kFeatures, 2> coef;
-    int n = 0;
-    int since_refit = 0;
-    bool valid = false;
-  };
-  Features FeaturesOf(const Sighting& from, const Vector2D& ball_now, int cycles) const;
-  void Add(Fit& fit, const Features& f, const Vector2D& moved) const;
-  void Refit(Fit& fit) const;
+  using Fit = RidgeFit<kFeatures>;
+  Fit::Features FeaturesOf(const Sighting& from, const Vector2D& ball_now, int cycles) const;
+  Fit::Params params() const;
 
   Options options_;
   // [0] the team's, [1..11] per uniform number.

@@ -20,8 +20,8 @@
 #include <array>
 #include <optional>
 
-#include "Eigen/Dense"
 #include "service/geom/vector2d.h"
+#include "service/world/perception/ridge_fit.h"
 
 namespace ss2d {
 
@@ -51,17 +51,9 @@ class RoleModel {
   int samples(int unum) const;
 
  private:
-  using Features = Eigen::Matrix<double, kFeatures, 1>;
-  struct Fit {
-    Eigen::Matrix<double, kFeatures, kFeatures> xtx;
-    Eigen::Matrix<double, kFeatures, 2> xty;
-    Eigen::Matrix<double, kFeatures, 2> coef;
-    int n = 0;
-    int since_refit = 0;
-    bool valid = false;
-  };
-  static Features FeaturesOf(const Vector2D& ball);
-  void Refit(Fit& fit) const;
+  using Fit = RidgeFit<kFeatures>;
+  static Fit::Features FeaturesOf(const Vector2D& ball);
+  Fit::Params params() const;
 
   Options options_;
   std::array<Fit, 12> fits_;
