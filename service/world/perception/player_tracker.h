@@ -117,8 +117,8 @@ class PlayerTracker {
     // (Session 31, replaying a recorded match against its .rcg: the
     // opponents unseen 3-5 / 6-10 cycles 0.90 / 1.96 m off, p50, instead of
     // 1.16 / 2.53; against helios-base 19-42 in 20 matches, -1.15 +- 0.41
-    // a match, against the default's 10-53 in 20 on the same binaries, -2.15
-    // +- 0.41: docs/TEAM.md "Session 31".)
+    // a match, against 10-53 in 20 with it off, -2.15 +- 0.41 -- within two
+    // standard errors: docs/TEAM.md "Session 31".)
     bool learned_motion = true;
     int learned_motion_after = 2;
     int learned_motion_max = 15;
