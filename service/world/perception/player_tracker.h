@@ -116,7 +116,7 @@ class PlayerTracker {
     // (which take over after learned_motion_max). Off: nothing is learned.
     // (Session 31, replaying a recorded match against its .rcg: the
     // opponents unseen 3-5 / 6-10 cycles 0.90 / 1.96 m off, p50, instead of
-    // 1.16 / 2.53; against helios-base 19-42 in 20 matches, -1.15 +- 0.41
+    // 1.16 / 2.53; against helios-base 24-67 in 30 matches, -1.43 +- 0.34
     // a match, against 10-53 in 20 with it off, -2.15 +- 0.41 -- within two
     // standard errors: docs/TEAM.md "Session 31".)
     bool learned_motion = true;
