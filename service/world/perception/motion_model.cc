@@ -4,13 +4,6 @@
 #include <cstddef>
 
 namespace ss2d {
-namespace {
-
-// Half the pitch: positions are O(1) over the field.
-constexpr double kHalfLength = 52.5;
-constexpr double kHalfWidth = 34.0;
-
-}  // namespace
 
 void MotionModel::Reset() {
   for (Fit& f : fits_) f.Reset();
@@ -40,8 +33,9 @@ MotionModel::Fit::Features MotionModel::FeaturesOf(const Sighting& from, const V
   const Vector2D ball_moved = ball_now - from.ball;
   Fit::Features f;
   f << k, k * from.vel.x, k * from.vel.y, ball_moved.x, ball_moved.y, k * dir.x, k * dir.y,
-      k * near * dir.x, k * near * dir.y, k * from.pos.x / kHalfLength, k * from.pos.y / kHalfWidth,
-      k * ball_now.x / kHalfLength, k * ball_now.y / kHalfWidth;
+      k * near * dir.x, k * near * dir.y, k * from.pos.x / kFitHalfLength,
+      k * from.pos.y / kFitHalfWidth, k * ball_now.x / kFitHalfLength,
+      k * ball_now.y / kFitHalfWidth;
   return f;
 }
 

@@ -17,6 +17,11 @@
 
 namespace ss2d {
 
+// Half the pitch, by which the learned models scale places so that their
+// features are O(1) over the field.
+inline constexpr double kFitHalfLength = 52.5;
+inline constexpr double kFitHalfWidth = 34.0;
+
 template <int N>
 class RidgeFit {
  public:

@@ -4,13 +4,6 @@
 #include <cstddef>
 
 namespace ss2d {
-namespace {
-
-// Half the pitch: features are O(1) over the field.
-constexpr double kHalfLength = 52.5;
-constexpr double kHalfWidth = 34.0;
-
-}  // namespace
 
 void RoleModel::Reset() {
   for (Fit& f : fits_) f.Reset();
@@ -26,8 +19,8 @@ RoleModel::Fit::Params RoleModel::params() const {
 }
 
 RoleModel::Fit::Features RoleModel::FeaturesOf(const Vector2D& ball) {
-  const double x = ball.x / kHalfLength;
-  const double y = ball.y / kHalfWidth;
+  const double x = ball.x / kFitHalfLength;
+  const double y = ball.y / kFitHalfWidth;
   Fit::Features f;
   f << 1.0, x, y, x * x, y * y, x * y, std::fabs(y);
   return f;
