@@ -58,6 +58,8 @@ GROUPS = [
      "service/behavior/team/rule_based_planner.h", ["struct RuleBasedPlannerOptions {"]),
     ("TeamParams", "team", "STRATEGY", "",
      "service/behavior/strategy_config.h", ["struct StrategyConfig {"]),
+    ("LookFirstParams", "look_first", "STRATEGY", "look_first",
+     "service/behavior/skills/look_first.h", ["struct LookFirstOptions {"]),
     ("ShootGeneratorParams", "shoot", "CHAIN", "shoot",
      "service/chain/shoot_generator.h", ["class ShootGenerator", "struct Options {"]),
     ("PassGeneratorParams", "pass", "CHAIN", "pass",

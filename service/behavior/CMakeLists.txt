@@ -14,6 +14,7 @@ set(SS2D_BEHAVIOR_SRCS
   skills/kick_executor.cc
   skills/dribble_executor.cc
   skills/hold_ball.cc
+  skills/look_first.cc
   skills/tackle_decision.cc
   skills/view_control.cc
   skills/say_policy.cc

@@ -33,6 +33,7 @@ ChainStrategy::ChainStrategy(const StrategyConfig& config, std::unique_ptr<OnBal
       press_(config.press),
       goalie_(config.goalie),
       executor_(config.kick, config.dribble, config.hold),
+      look_first_(config.look_first),
       view_(config.view) {}
 
 void ChainStrategy::UpdateMemory(const WorldState& w) {
@@ -272,6 +273,17 @@ BodyCmd ChainStrategy::Position(const DecisionContext& ctx, TeamPhase phase) {
 BodyCmd ChainStrategy::OnBall(const DecisionContext& ctx, const DecisionBudget& budget,
                               bool set_play, std::optional<KickReport>* kick,
                               std::vector<LookTarget>* look) {
+  if (!set_play) {
+    if (std::optional<LookFirstStep> step =
+            look_first_.Step(ctx, ViewHalfAngle(view_.ChooseWidth(ctx)))) {
+      search_stats_.intent = "on_ball_look";
+      OnBallExecution ex = executor_.Hold(ctx, step->face);
+      *kick = ex.kick;
+      look->insert(look->end(), step->look.begin(), step->look.end());
+      look_hold_ = true;
+      return ex.body;
+    }
+  }
   OnBallRequest req;
   req.set_play = set_play;
   const auto soft =
@@ -428,6 +440,7 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
   DecisionContext ctx(world, *models_);
   std::optional<KickReport> kick;
   std::vector<LookTarget> look;
+  look_hold_ = false;
   if (self.goalie) {
     search_stats_.intent = "goalie";
     cmds.body = goalie_.Decide(ctx, mode_elapsed_, ours_touched_last_,
@@ -438,7 +451,9 @@ PlayerCommands ChainStrategy::Decide(const WorldState& world, const MatchParams&
   if (std::holds_alternative<std::monostate>(cmds.body)) cmds.body = TurnCmd{0.0};
   if (kick) ours_touched_last_ = ours_touched_last_ || !self.goalie;
 
-  view_.Apply(ctx, look, &cmds);
+  // A look's hold keeps the ball at the feet: the neck is free for the look.
+  view_.Apply(ctx, look, &cmds,
+              look_hold_ && kick ? std::optional<Vector2D>(kick->ball_vel_after) : std::nullopt);
   cmds.say = DecideSay(ctx, kick, config_.say);
   // attentionto persists in the server: sent only when the choice changes.
   if (const std::optional<int> attend = DecideAttention(ctx, config_.say);

@@ -1,7 +1,9 @@
 // ChainStrategy ("chain"; "rules" without the chain planner): the team
 // that plays against helios-base, assembled from replaceable parts.
 //
-//   on the ball        OnBallPlanner (chain first action, or rules) ->
+//   on the ball        LookFirst (hold and look at the stale opponents
+//                      first, when nobody can take the ball soon);
+//                      OnBallPlanner (chain first action, or rules) ->
 //                      OnBallExecutor (kick planner, dribble, hold)
 //   off the ball       DynamicFormation homes; SupportPositioner
 //                      (OffBallMovement) in attack, CutbackSupport with
@@ -29,6 +31,7 @@
 #include <vector>
 
 #include "service/behavior/skills/decision_context.h"
+#include "service/behavior/skills/look_first.h"
 #include "service/behavior/strategy.h"
 #include "service/behavior/strategy_config.h"
 #include "service/behavior/team/channel_guard.h"
@@ -92,6 +95,7 @@ class ChainStrategy : public Strategy {
   PressPolicy press_;
   Goalie goalie_;
   OnBallExecutor executor_;
+  LookFirst look_first_;
   ViewControl view_;
   std::unique_ptr<SkillModels> models_;
   // The team's shared decisions (null: none attached).
@@ -99,6 +103,8 @@ class ChainStrategy : public Strategy {
 
   std::optional<OnBallAction> last_action_;
   std::optional<Vector2D> last_mark_spot_;
+  // This decision is a LookFirst hold (its kick keeps the ball at the feet).
+  bool look_hold_ = false;
   // The on-ball search of the current decision (reset by each Decide).
   DecisionStats search_stats_;
   PlayMode mode_;

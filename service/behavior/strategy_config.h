@@ -14,6 +14,7 @@
 #include "service/behavior/skills/go_to_point.h"
 #include "service/behavior/skills/hold_ball.h"
 #include "service/behavior/skills/kick_executor.h"
+#include "service/behavior/skills/look_first.h"
 #include "service/behavior/skills/say_policy.h"
 #include "service/behavior/skills/skill_models.h"
 #include "service/behavior/skills/stamina_policy.h"
@@ -39,6 +40,9 @@ struct StrategyConfig {
   KickExecutorOptions kick;
   DribbleExecutorOptions dribble;
   HoldBallOptions hold;
+  // The holder's look at the stale opponents before deciding
+  // (skills/look_first.h).
+  LookFirstOptions look_first;
   TackleOptions tackle;
   ViewOptions view;
   SayOptions say;

@@ -12,6 +12,7 @@
 #include "service/behavior/skills/hold_ball.h"
 #include "service/behavior/skills/intercept_skill.h"
 #include "service/behavior/skills/kick_executor.h"
+#include "service/behavior/skills/look_first.h"
 #include "service/behavior/skills/say_policy.h"
 #include "service/behavior/skills/skill_models.h"
 #include "service/behavior/skills/stamina_policy.h"
@@ -834,6 +835,76 @@ TEST_F(SkillsTest, FocusGoesToTheNextBallWithinTheLimits) {
   off.enabled = false;
   DecisionContext disabled(w, models_);
   EXPECT_FALSE(DecideFocus(disabled, cmds, ViewWidthCmd::kNormal, off).has_value());
+}
+
+TEST_F(SkillsTest, LookFirstOncePerPossessionAndTowardTheStalest) {
+  // Self holds the ball at (0, 0) facing their goal; opponent 6 unseen for
+  // 4 cycles 8 m to the left, opponent 4 unseen for 7 cycles 9 m behind
+  // (beyond the neck's reach): both are targets, the body turns toward the
+  // stalest. One look a possession; a new possession after reset_cycles.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0});
+  PlayerState left = Player(false, 6, {0.0, 8.0});
+  left.pos_count = 4;
+  PlayerState behind = Player(false, 4, {-9.0, 0.0});
+  behind.pos_count = 7;
+  w.opponents = {left, behind};
+  LookFirstOptions options;
+  options.max_looks = 1;
+  LookFirst look(options);
+  std::optional<LookFirstStep> step = look.Step(DecisionContext(w, models_), 30.0);
+  ASSERT_TRUE(step.has_value());
+  EXPECT_EQ(step->look.size(), 2u);
+  EXPECT_NEAR(step->face.x, -9.0, 1e-9);  // toward the one behind
+  w.cycle += 1;
+  EXPECT_FALSE(look.Step(DecisionContext(w, models_), 30.0).has_value());
+  w.cycle += options.reset_cycles + 1;
+  // Only the one to the left is stale now: the neck reaches him, the body
+  // keeps facing their goal.
+  w.opponents[1].pos_count = 0;
+  step = look.Step(DecisionContext(w, models_), 30.0);
+  ASSERT_TRUE(step.has_value());
+  ASSERT_EQ(step->look.size(), 1u);
+  EXPECT_GT(step->face.x, 50.0);
+  // Too far from the ball, or seen too recently: nothing to look at.
+  w.cycle += options.reset_cycles + 1;
+  w.opponents[0].pos = {0.0, 13.0};
+  EXPECT_FALSE(look.Step(DecisionContext(w, models_), 30.0).has_value());
+  w.cycle += options.reset_cycles + 1;
+  w.opponents[0].pos = {0.0, 8.0};
+  w.opponents[0].pos_count = 2;
+  EXPECT_FALSE(look.Step(DecisionContext(w, models_), 30.0).has_value());
+  // In their penalty area: no look either.
+  w.cycle += options.reset_cycles + 1;
+  w.opponents[0].pos_count = 4;
+  w.self.pos = {40.0, 0.0};
+  w.ball.pos = {40.6, 0.0};
+  w.opponents[0].pos = {40.0, 8.0};
+  w.opponents[1].pos = {10.0, 0.0};
+  EXPECT_FALSE(look.Step(DecisionContext(w, models_), 30.0).has_value());
+}
+
+TEST_F(SkillsTest, ViewAfterAKickThatKeepsTheBallIsFreeToLookAway) {
+  // The ball at the feet, moving; an opponent unseen for 8 cycles 10 m to
+  // the left. After a kick the ball is kept in view (it leaves) -- unless
+  // the caller says the kick keeps it at the feet (HoldBall's touch).
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.7, 0.0}, {0.3, 0.0});
+  w.ball.pos_count = 1;
+  PlayerState o = Player(false, 9, {0.0, 10.0});
+  o.pos_count = 8;
+  w.opponents.push_back(o);
+  DecisionContext ctx(w, models_);
+  ViewOptions options;
+  auto face = [&](const std::optional<Vector2D>& kicked) {
+    ViewControl view(options);
+    PlayerCommands cmds;
+    cmds.body = KickCmd{20.0, 180.0};
+    view.Apply(ctx, {}, &cmds, kicked);
+    EXPECT_TRUE(cmds.turn_neck.has_value());
+    return w.self.body + w.self.neck + cmds.turn_neck.value_or(0.0);
+  };
+  EXPECT_LT(std::fabs(face(std::nullopt)), 30.0);        // the ball
+  EXPECT_GT(face(Vector2D(-0.2, 0.0)), 60.0);            // kept: the opponent
+  EXPECT_LT(std::fabs(face(Vector2D(2.5, 0.0))), 30.0);  // kicked away: the ball
 }
 
 }  // namespace

@@ -453,5 +453,50 @@ TEST(ChainStrategyTest, SecondChaserOnlyWithinPressMaxAbsY) {
   EXPECT_EQ(intent(20.16, Vector2D(-47.0, 12.0)), "intercept");
 }
 
+TEST(ChainStrategyTest, HolderLooksAtAStaleOpponentBeforeDeciding) {
+  // Self holds a still ball at (0, 0) facing their goal; opponent 6, unseen
+  // for 5 cycles, stands 8 m to the left, the others far away (nobody
+  // reaches the ball within 4 cycles). With look_first.max_looks 1 the
+  // first decision keeps the ball (no kick away) and turns the neck toward
+  // him; the next cycle of the same possession decides as before.
+  const MatchParams mp = DefaultParams();
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {0.6, 0.0}, {0.0, 0.0});
+  PlayerState stale = Player(false, 6, {0.0, 8.0}, 0.0);
+  stale.pos_count = 5;
+  w.opponents.push_back(stale);
+  w.opponents.push_back(Player(false, 1, {50.0, 0.0}, 180.0));
+  w.teammates.push_back(Player(true, 9, {15.0, -5.0}, 0.0));
+  StrategyConfig config;
+  config.look_first.max_looks = 1;
+  auto strategy = MakeStrategy("rules", config);
+  DecisionStats stats;
+  const PlayerCommands first = strategy->Decide(w, mp, {}, &stats);
+  EXPECT_STREQ(stats.intent, "on_ball_look");
+  if (const KickCmd* k = std::get_if<KickCmd>(&first.body)) {
+    EXPECT_LT(k->power, 30.0);  // a touch that keeps the ball, not a pass
+  }
+  ASSERT_TRUE(first.turn_neck.has_value());
+  EXPECT_GT(w.self.neck + *first.turn_neck, 50.0);  // to the left, toward him
+  w.cycle += 1;
+  strategy->Decide(w, mp, {}, &stats);
+  EXPECT_STRNE(stats.intent, "on_ball_look");
+  // Seen this cycle: no look, the default decides at once.
+  w.cycle += 20;
+  w.opponents[0].pos_count = 0;
+  strategy->Decide(w, mp, {}, &stats);
+  EXPECT_STRNE(stats.intent, "on_ball_look");
+  // Unseen again, but an opponent at the ball: no time to look.
+  w.cycle += 20;
+  w.opponents[0].pos_count = 5;
+  w.opponents.push_back(Player(false, 8, {1.8, 0.8}, 180.0));
+  strategy->Decide(w, mp, {}, &stats);
+  EXPECT_STRNE(stats.intent, "on_ball_look");
+  // The default (max_looks 0) never looks.
+  w.opponents.pop_back();
+  w.cycle += 20;
+  MakeStrategy("rules")->Decide(w, mp, {}, &stats);
+  EXPECT_STRNE(stats.intent, "on_ball_look");
+}
+
 }  // namespace
 }  // namespace ss2d

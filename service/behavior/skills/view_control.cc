@@ -44,7 +44,7 @@ ViewWidthCmd ViewControl::ChooseWidth(const DecisionContext& ctx) const {
 }
 
 void ViewControl::Apply(const DecisionContext& ctx, const std::vector<LookTarget>& extra,
-                        PlayerCommands* out) {
+                        PlayerCommands* out, const std::optional<Vector2D>& kicked_ball_vel) {
   const WorldState& w = ctx.world();
   const SelfState& self = w.self;
   const ServerParam& sp = ctx.sp();
@@ -65,7 +65,8 @@ void ViewControl::Apply(const DecisionContext& ctx, const std::vector<LookTarget
 
   std::vector<LookTarget> targets = extra;
   const double ball_dist = eye.Dist(w.ball.pos);
-  const Vector2D ball_next = w.ball.pos + w.ball.vel;
+  const bool kick = std::holds_alternative<KickCmd>(out->body);
+  const Vector2D ball_next = w.ball.pos + (kick && kicked_ball_vel ? *kicked_ball_vel : w.ball.vel);
   targets.push_back({ball_next, options_.ball_weight, w.ball.pos_count});
   for (const PlayerState& o : w.opponents) {
     const double d = eye.Dist(o.pos);
@@ -91,8 +92,8 @@ void ViewControl::Apply(const DecisionContext& ctx, const std::vector<LookTarget
   }
 
   // (After our own kick or tackle the ball leaves: keep it in view then.)
-  const bool own_touch =
-      std::holds_alternative<KickCmd>(out->body) || std::holds_alternative<TackleCmd>(out->body);
+  // A kick that says where the ball goes is judged by that (felt or not).
+  const bool own_touch = (kick && !kicked_ball_vel) || std::holds_alternative<TackleCmd>(out->body);
   const bool felt =
       options_.feel_ball_dist > 0.0 && !own_touch && ball_next.Dist(eye) < options_.feel_ball_dist;
   bool glance = !own_touch && w.ball.pos_count < options_.ball_glance_cycles;

@@ -26,6 +26,7 @@
 #define SS2D_SERVICE_BEHAVIOR_SKILLS_VIEW_CONTROL_H_
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "service/action/player_commands.h"
@@ -95,8 +96,13 @@ class ViewControl {
   explicit ViewControl(const ViewOptions& options = {}) : options_(options) {}
 
   // Fills out->turn_neck and (when it changes) out->change_view, given the
-  // body command already chosen and extra targets of the plan.
-  void Apply(const DecisionContext& ctx, const std::vector<LookTarget>& extra, PlayerCommands* out);
+  // body command already chosen and extra targets of the plan. When the
+  // body kicks, `kicked_ball_vel` (if given) is the ball's velocity after
+  // the kick: a kick that keeps the ball at the feet (HoldBall) leaves the
+  // neck as free as no kick does; without it every kick keeps the ball in
+  // view.
+  void Apply(const DecisionContext& ctx, const std::vector<LookTarget>& extra, PlayerCommands* out,
+             const std::optional<Vector2D>& kicked_ball_vel = std::nullopt);
 
   // The view width for this situation.
   ViewWidthCmd ChooseWidth(const DecisionContext& ctx) const;

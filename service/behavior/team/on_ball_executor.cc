@@ -9,22 +9,7 @@ OnBallExecution OnBallExecutor::Execute(const DecisionContext& ctx, const OnBall
   const WorldState& w = ctx.world();
   const Vector2D goal(ctx.sp().pitch_length * 0.5, 0.0);
   dribble_.Reset();
-  if (action.kind == OnBallAction::Kind::kHold) {
-    kick_.Reset();
-    if (auto cmd = HoldBallCmd(ctx, goal, hold_)) {
-      out.body = *cmd;
-      if (const KickCmd* k = std::get_if<KickCmd>(&out.body)) {
-        const KickGeometry g{w.self.pos, w.self.body, w.ball.pos, w.ball.vel};
-        out.kick = KickReport{ctx.models()
-                                  .kick(w.self.type_id)
-                                  .BallVelAfterKick(g, KickCommand{k->power, k->direction}),
-                              0, Vector2D()};
-      }
-    } else {
-      out.body = TurnTo(ctx.body(), w.self, goal);
-    }
-    return out;
-  }
+  if (action.kind == OnBallAction::Kind::kHold) return Hold(ctx, goal);
 
   const Vector2D target_vel =
       Vector2D::Polar(action.first_speed, (action.target - w.ball.pos).Angle());
@@ -48,6 +33,26 @@ OnBallExecution OnBallExecutor::Execute(const DecisionContext& ctx, const OnBall
     plan.dash_power = action.dash_power;
     plan.trap_point = action.target;
     dribble_.Start(plan, w.cycle);
+  }
+  return out;
+}
+
+OnBallExecution OnBallExecutor::Hold(const DecisionContext& ctx, const Vector2D& face) {
+  OnBallExecution out;
+  const WorldState& w = ctx.world();
+  kick_.Reset();
+  dribble_.Reset();
+  if (auto cmd = HoldBallCmd(ctx, face, hold_)) {
+    out.body = *cmd;
+    if (const KickCmd* k = std::get_if<KickCmd>(&out.body)) {
+      const KickGeometry g{w.self.pos, w.self.body, w.ball.pos, w.ball.vel};
+      out.kick = KickReport{ctx.models()
+                                .kick(w.self.type_id)
+                                .BallVelAfterKick(g, KickCommand{k->power, k->direction}),
+                            0, Vector2D()};
+    }
+  } else {
+    out.body = TurnTo(ctx.body(), w.self, face);
   }
   return out;
 }

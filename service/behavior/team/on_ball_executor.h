@@ -33,6 +33,9 @@ class OnBallExecutor {
 
   // REQUIRES: ctx.kickable().
   OnBallExecution Execute(const DecisionContext& ctx, const OnBallAction& action);
+  // Keeps the ball one more cycle (HoldBall), facing `face` when it is
+  // safe; forgets any kick plan. REQUIRES: ctx.kickable().
+  OnBallExecution Hold(const DecisionContext& ctx, const Vector2D& face);
   // The command of a running dribble, or nullopt when none runs.
   std::optional<BodyCmd> ContinueDribble(const DecisionContext& ctx) {
     return dribble_.Continue(ctx);
