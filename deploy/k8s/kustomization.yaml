@@ -101,6 +101,7 @@ configMapGenerator:
       - strategies/rules_s24.textproto
       - strategies/rules_support_near.textproto
       - strategies/rules_look_first.textproto
+      - strategies/rules_look_first2.textproto
       - strategies/rules_support_high.textproto
       - strategies/rules_front_support.textproto
       - strategies/rules_attack_dribble.textproto

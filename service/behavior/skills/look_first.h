@@ -18,7 +18,10 @@
 // those opponents (look targets of `weight`); the body turns toward the
 // stalest one when the neck cannot reach him. At most `max_looks` cycles a
 // possession, and only before the possession's first kick decision, so a
-// multi-kick plan or a dribble is never interrupted. Stateful (the
+// multi-kick plan or a dribble is never interrupted. In matches against
+// helios-base (session 32, 30 each) one look a possession played -1.27 a
+// match against the same day's default's -1.80, 1.2 standard errors: not
+// shown, so max_looks is 0 (off) by default. Stateful (the
 // possession); one per player; not thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_SKILLS_LOOK_FIRST_H_
 #define SS2D_SERVICE_BEHAVIOR_SKILLS_LOOK_FIRST_H_
