@@ -15,8 +15,11 @@
 // fastest opponent needs at least `min_opponent_cycles` to the ball and an
 // opponent within `radius` of it was last seen `min_pos_count` or more
 // cycles ago, the holder keeps the ball (HoldBall) and the neck goes to
-// those opponents (look targets of `weight`); the body turns toward the
-// stalest one when the neck cannot reach him. At most `max_looks` cycles a
+// those opponents (look targets of `weight`); when the neck cannot reach
+// the stalest one, HoldBall faces him -- which turns the body only when the
+// ball stays at the feet without a touch (the body turned at 187 of
+// session 32's lfb1's 771 looks; the others kicked to keep the ball, and
+// most of the targets missed stood behind). At most `max_looks` cycles a
 // possession, and only before the possession's first kick decision, so a
 // multi-kick plan or a dribble is never interrupted. In matches against
 // helios-base (session 32, 30 each) one look a possession played -1.27 a
@@ -74,9 +77,6 @@ class LookFirst {
   // is taken: no look until the next possession). `view_half` is half the
   // width of the next see's view cone (degrees).
   std::optional<LookFirstStep> Step(const DecisionContext& ctx, double view_half);
-
-  // Looks taken in the current possession (for tests and logs).
-  int looks() const { return looks_; }
 
  private:
   LookFirstOptions options_;
