@@ -102,6 +102,8 @@ configMapGenerator:
       - strategies/rules_support_near.textproto
       - strategies/rules_look_first.textproto
       - strategies/rules_look_first2.textproto
+      - strategies/rules_report_ball.textproto
+      - strategies/rules_look_report.textproto
       - strategies/rules_support_high.textproto
       - strategies/rules_front_support.textproto
       - strategies/rules_attack_dribble.textproto

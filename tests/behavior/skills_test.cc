@@ -768,6 +768,76 @@ TEST_F(SkillsTest, SayReportsSelfWhileATeammateHasTheBall) {
   }
 }
 
+TEST_F(SkillsTest, SelfReportNamesTheOpponentsNearTheBallAlsoWhileATeammateReceives) {
+  SayOptions near_self;  // self reports within 35 m (the default)
+  SayOptions near_ball;
+  near_ball.self_report_near_ball = true;
+  // Self 10 m from the ball; teammate 8 has it at his feet.
+  WorldState w = PlayOn(7, {0.0, 0.0}, 0.0, {10.0, 0.0});
+  w.cycle = 101;
+  w.teammates.push_back(Player(true, 8, {10.5, 0.0}));
+  w.opponents.push_back(Player(false, 3, {3.0, 0.0}));
+  w.opponents.push_back(Player(false, 4, {5.0, 5.0}));
+  w.opponents.push_back(Player(false, 6, {12.0, 2.0}));
+  w.opponents.push_back(Player(false, 9, {9.0, -1.5}));
+  {
+    DecisionContext ctx(w, models_);
+    auto mine = DecodeSay(*DecideSay(ctx, std::nullopt, near_self));
+    ASSERT_TRUE(mine.ok());
+    ASSERT_EQ(mine->kind, SayMessage::Kind::kSelf);
+    ASSERT_EQ(mine->num_opponents, 2);
+    EXPECT_EQ(mine->opponents[0].unum, 3);
+    EXPECT_EQ(mine->opponents[1].unum, 4);
+    auto theirs = DecodeSay(*DecideSay(ctx, std::nullopt, near_ball));
+    ASSERT_TRUE(theirs.ok());
+    ASSERT_EQ(theirs->kind, SayMessage::Kind::kSelf);
+    EXPECT_NEAR(theirs->sender_pos.x, 0.0, kSaySelfPosStep);
+    ASSERT_EQ(theirs->num_opponents, 2);
+    EXPECT_EQ(theirs->opponents[0].unum, 9);
+    EXPECT_EQ(theirs->opponents[1].unum, 6);
+  }
+  // A pass on its way to 8 (the ball not seen now, so self would not say
+  // it); the opponents far from its path, 3 and 4 nearer self, 6 and 9
+  // nearer where 8 receives it.
+  w.ball.pos = {4.0, 0.0};
+  w.ball.vel = {2.0, 0.0};
+  w.ball.pos_count = 1;
+  w.teammates.back().pos = {16.0, 0.0};
+  w.opponents[0].pos = {-3.0, 12.0};
+  w.opponents[1].pos = {0.0, -12.0};
+  w.opponents[2].pos = {20.0, 13.0};
+  w.opponents[3].pos = {17.0, -12.0};
+  {
+    DecisionContext ctx(w, models_);
+    ASSERT_EQ(ctx.intercept().fastest_teammate(), 0);
+    ASSERT_LT(ctx.intercept().teammate_cycles(), ctx.intercept().opponent_cycles());
+    auto said = DecodeSay(*DecideSay(ctx, std::nullopt, near_ball));
+    ASSERT_TRUE(said.ok());
+    ASSERT_EQ(said->kind, SayMessage::Kind::kSelf);
+    ASSERT_EQ(said->num_opponents, 2);
+    EXPECT_EQ(said->opponents[0].unum, 9);
+    EXPECT_EQ(said->opponents[1].unum, 6);
+    // Without the option nobody is at the ball: no self report.
+    auto plain = DecideSay(ctx, std::nullopt, near_self);
+    EXPECT_TRUE(!plain.has_value() || DecodeSay(*plain)->kind != SayMessage::Kind::kSelf);
+  }
+  // Self sees the ball now and no teammate is nearer it: self says the ball.
+  w.ball.pos_count = 0;
+  {
+    DecisionContext ctx(w, models_);
+    EXPECT_EQ(DecodeSay(*DecideSay(ctx, std::nullopt, near_ball))->kind, SayMessage::Kind::kBall);
+  }
+  // An opponent gets there first: no report for the receiver.
+  w.ball.pos_count = 1;
+  w.opponents[3].pos = {10.0, -1.0};
+  {
+    DecisionContext ctx(w, models_);
+    ASSERT_LE(ctx.intercept().opponent_cycles(), ctx.intercept().teammate_cycles());
+    auto said = DecideSay(ctx, std::nullopt, near_ball);
+    EXPECT_TRUE(!said.has_value() || DecodeSay(*said)->kind != SayMessage::Kind::kSelf);
+  }
+}
+
 TEST_F(SkillsTest, AttentionGoesToTheTeammateAtTheBall) {
   SayOptions options;  // attend_ball_holder (the default)
   SayOptions off;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 
+#include "service/physics/intercept_table.h"
 #include "service/world/perception/say_codec.h"
 
 namespace ss2d {
@@ -68,19 +69,46 @@ const PlayerState* TeammateAtBall(const WorldState& w, double dist, int max_coun
   return best;
 }
 
-std::optional<std::string> SaySelf(const WorldState& w, double self_ball_dist,
-                                   const SayOptions& options) {
-  if (self_ball_dist < options.opponent_quiet_ball_dist ||
-      self_ball_dist > options.self_report_dist) {
+// The point a self report is about: the ball, while a teammate has it at
+// his feet; with self_report_near_ball also where a teammate (not self)
+// receives a ball no opponent reaches before him. nullopt: no report.
+std::optional<Vector2D> SelfReportFocus(const DecisionContext& ctx, double self_ball_dist,
+                                        const SayOptions& options) {
+  const WorldState& w = ctx.world();
+  if (TeammateAtBall(w, options.opponent_quiet_ball_dist, 2) != nullptr) return w.ball.pos;
+  if (!options.self_report_near_ball) return std::nullopt;
+  const InterceptTable& it = ctx.intercept();
+  const int idx = it.fastest_teammate();
+  if (idx < 0 || it.teammate_cycles() >= it.opponent_cycles() ||
+      it.teammate_cycles() >= it.self_cycles()) {
     return std::nullopt;
   }
-  if (TeammateAtBall(w, options.opponent_quiet_ball_dist, 2) == nullptr) return std::nullopt;
+  const PlayerState& receiver = w.teammates[static_cast<size_t>(idx)];
+  if (receiver.unum <= 0 || receiver.pos_count > 2) return std::nullopt;
+  // Self would say the ball: its message serves the receiver more.
+  if (w.ball.pos_count == 0 && self_ball_dist <= options.max_ball_dist) {
+    bool nearer = false;
+    for (const PlayerState& t : w.teammates) {
+      if (t.pos_count <= 2 && t.pos.Dist(w.ball.pos) < self_ball_dist) nearer = true;
+    }
+    if (!nearer) return std::nullopt;
+  }
+  return it.teammates()[static_cast<size_t>(idx)].ball_pos;
+}
+
+std::optional<std::string> SaySelf(const DecisionContext& ctx, double self_ball_dist,
+                                   const SayOptions& options) {
+  const WorldState& w = ctx.world();
+  if (self_ball_dist < options.opponent_quiet_ball_dist) return std::nullopt;
+  const std::optional<Vector2D> focus = SelfReportFocus(ctx, self_ball_dist, options);
+  if (!focus || w.self.pos.Dist(*focus) > options.self_report_dist) return std::nullopt;
   SayMessage msg;
   msg.kind = SayMessage::Kind::kSelf;
   msg.sender_pos = w.self.pos;
-  // The numbered opponents seen now, nearest to self first.
+  // The numbered opponents seen now, nearest to the focus (or self) first.
   std::array<const PlayerState*, 11> seen{};
-  const size_t n = SeenOpponentsNearest(w, options.opponent_max_dist, w.self.pos, &seen);
+  const size_t n = SeenOpponentsNearest(w, options.opponent_max_dist,
+                                        options.self_report_near_ball ? *focus : w.self.pos, &seen);
   msg.num_opponents = static_cast<int>(std::min<size_t>(n, kSaySelfMaxOpponents));
   for (int i = 0; i < msg.num_opponents; ++i) {
     msg.opponents[static_cast<size_t>(i)] = {seen[static_cast<size_t>(i)]->unum,
@@ -115,7 +143,7 @@ std::optional<std::string> DecideSay(const DecisionContext& ctx,
   }
   const double mine = w.self.pos.Dist(w.ball.pos);
   if (options.self_report_dist > 0.0) {
-    if (std::optional<std::string> said = SaySelf(w, mine, options)) return said;
+    if (std::optional<std::string> said = SaySelf(ctx, mine, options)) return said;
   }
   if (options.opponent_interval > 0 && w.cycle % options.opponent_interval == 0) {
     return SayOpponents(w, ctx.sp(), mine, options);

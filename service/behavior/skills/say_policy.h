@@ -8,9 +8,9 @@
 // cycles (SayOptions::opponent_interval) it says opponents it sees instead;
 // while a teammate has the ball at his feet, a player near the ball says
 // where it is (SayOptions::self_report_dist), so the holder knows whom he
-// can pass to. DecideAttention chooses whom to listen to (attentionto):
-// the teammate at the ball, so his pass message gets through the others'.
-// Listeners
+// can pass to (and, with self_report_near_ball, the opponents around the
+// ball, also while a teammate receives it). DecideAttention chooses whom to listen to
+// (attentionto): the teammate at the ball, so his pass message gets through the others'. Listeners
 // (PerceptionWorldModel) advance a heard state by one step and intersect
 // it with their own see (BallTracker::OnHeard). Messages come
 // from the perception say codec (EncodeSay). Pure function; thread-safe.
@@ -61,6 +61,17 @@ struct SayOptions {
   // within 3 cycles, while he is within opponent_quiet_ball_dist of it and
   // nearer than self; otherwise attention off (hear at random).
   bool attend_ball_holder = true;
+  // Self reports for the holder: the two opponents named are those seen
+  // nearest the ball (the holder's own surroundings) instead of nearest
+  // self, and the report is also said while a teammate (not self) is our
+  // first to a ball no opponent reaches before him, the opponents nearest
+  // where he receives it -- unless self would say the ball (seen now,
+  // within max_ball_dist, no teammate nearer it). (Session 33, session
+  // 32's c3 traces: of the opponents within 10 m of the ball whom our
+  // holder had not seen for 3+ cycles, a teammate within 35 m saw 97 % the
+  // cycle before; one report heard at random would name 51 % of them
+  // this way, 26 % as the nearest to the reporter.)
+  bool self_report_near_ball = false;
 };
 
 // What self did with the ball this cycle, if anything.
