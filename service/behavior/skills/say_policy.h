@@ -9,11 +9,12 @@
 // while a teammate has the ball at his feet, a player near the ball says
 // where it is (SayOptions::self_report_dist), so the holder knows whom he
 // can pass to (and, with self_report_near_ball, the opponents around the
-// ball, also while a teammate receives it). DecideAttention chooses whom to listen to
-// (attentionto): the teammate at the ball, so his pass message gets through the others'. Listeners
-// (PerceptionWorldModel) advance a heard state by one step and intersect
-// it with their own see (BallTracker::OnHeard). Messages come
-// from the perception say codec (EncodeSay). Pure function; thread-safe.
+// ball, also while a teammate receives it). DecideAttention chooses whom
+// to listen to (attentionto): the teammate at the ball, so his pass
+// message gets through the others'. Listeners (PerceptionWorldModel)
+// advance a heard state by one step and intersect it with their own see
+// (BallTracker::OnHeard). Messages come from the perception say codec
+// (EncodeSay). Pure function; thread-safe.
 #ifndef SS2D_SERVICE_BEHAVIOR_SKILLS_SAY_POLICY_H_
 #define SS2D_SERVICE_BEHAVIOR_SKILLS_SAY_POLICY_H_
 
