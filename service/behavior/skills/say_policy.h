@@ -71,7 +71,10 @@ struct SayOptions {
   // 32's c3 traces: of the opponents within 10 m of the ball whom our
   // holder had not seen for 3+ cycles, a teammate within 35 m saw 97 % the
   // cycle before; one report heard at random would name 51 % of them
-  // this way, 26 % as the nearest to the reporter.)
+  // this way, 26 % as the nearest to the reporter. In matches against
+  // helios-base: 0.22 such opponents at the holder's decisions instead of
+  // 0.29, and -1.30 +- 0.32 a match over 27 against the same day's
+  // default's -1.07 +- 0.27 over 30: docs/TEAM.md "Session 33".)
   bool self_report_near_ball = false;
 };
 
