@@ -69,6 +69,18 @@ const PlayerState* TeammateAtBall(const WorldState& w, double dist, int max_coun
   return best;
 }
 
+// Self says the ball this cycle when nothing else is said: it sees the
+// ball now, within max_ball_dist (`mine` is its distance), on an interval
+// cycle, and no teammate it knows is nearer the ball.
+bool SaysBall(const WorldState& w, double mine, const SayOptions& options) {
+  if (w.ball.pos_count > 0 || mine > options.max_ball_dist) return false;
+  if (options.interval > 1 && w.cycle % options.interval != 0) return false;
+  for (const PlayerState& t : w.teammates) {
+    if (t.pos_count <= 2 && t.pos.Dist(w.ball.pos) < mine) return false;
+  }
+  return true;
+}
+
 // The point a self report is about: the ball, while a teammate has it at
 // his feet; with self_report_near_ball also where a teammate (not self)
 // receives a ball no opponent reaches before him. nullopt: no report.
@@ -86,13 +98,7 @@ std::optional<Vector2D> SelfReportFocus(const DecisionContext& ctx, double self_
   const PlayerState& receiver = w.teammates[static_cast<size_t>(idx)];
   if (receiver.unum <= 0 || receiver.pos_count > 2) return std::nullopt;
   // Self would say the ball: its message serves the receiver more.
-  if (w.ball.pos_count == 0 && self_ball_dist <= options.max_ball_dist) {
-    bool nearer = false;
-    for (const PlayerState& t : w.teammates) {
-      if (t.pos_count <= 2 && t.pos.Dist(w.ball.pos) < self_ball_dist) nearer = true;
-    }
-    if (!nearer) return std::nullopt;
-  }
+  if (SaysBall(w, self_ball_dist, options)) return std::nullopt;
   return it.teammates()[static_cast<size_t>(idx)].ball_pos;
 }
 
@@ -148,12 +154,7 @@ std::optional<std::string> DecideSay(const DecisionContext& ctx,
   if (options.opponent_interval > 0 && w.cycle % options.opponent_interval == 0) {
     return SayOpponents(w, ctx.sp(), mine, options);
   }
-  if (w.ball.pos_count > 0) return std::nullopt;
-  if (mine > options.max_ball_dist) return std::nullopt;
-  if (options.interval > 1 && w.cycle % options.interval != 0) return std::nullopt;
-  for (const PlayerState& t : w.teammates) {
-    if (t.pos_count <= 2 && t.pos.Dist(w.ball.pos) < mine) return std::nullopt;
-  }
+  if (!SaysBall(w, mine, options)) return std::nullopt;
   msg.ball_vel = w.ball.vel;
   msg.sender_dist = mine;
   return EncodeSay(msg);
