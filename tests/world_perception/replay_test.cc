@@ -387,6 +387,13 @@ TEST(TruthPartsTest, TrackedScopesLimitTheTruthToStaleOrNearPlayers) {
   EXPECT_EQ(est.opponents[0].pos.y, 0.0);
   EXPECT_EQ(est.opponents[1].pos.y, 14.0);
   EXPECT_EQ(near->ToString(), "tracked_opponents,motion_opponents,tracked_max_ball_dist=15");
+  absl::StatusOr<TruthParts> far = ParseTruthParts("tracked_opponents,tracked_min_ball_dist=15");
+  ASSERT_TRUE(far.ok()) << far.status();
+  est = estimate();
+  ASSERT_TRUE(SubstituteTruth(truth, *far, est));
+  EXPECT_EQ(est.opponents[0].pos.y, 1.0);   // 1 m from the ball: kept
+  EXPECT_EQ(est.opponents[1].pos.x, 30.0);  // 22 m: true
+  EXPECT_EQ(far->ToString(), "tracked_opponents,tracked_min_ball_dist=15");
 
   // By the size of the error: #4 is 1.4 m off, #9 5 m.
   absl::StatusOr<TruthParts> wrong = ParseTruthParts("tracked_opponents,tracked_min_err=2");
@@ -404,8 +411,8 @@ TEST(TruthPartsTest, TrackedScopesLimitTheTruthToStaleOrNearPlayers) {
   EXPECT_EQ(est.opponents[1].pos.x, 27.0);
   EXPECT_EQ(close->ToString(), "tracked_opponents,tracked_max_err=2");
 
-  for (const char* bad :
-       {"tracked_min_count=x", "tracked_max_count=-1", "tracked_reach=3", "tracked_min_err=-2"}) {
+  for (const char* bad : {"tracked_min_count=x", "tracked_max_count=-1", "tracked_reach=3",
+                          "tracked_min_err=-2", "tracked_min_ball_dist=far"}) {
     absl::StatusOr<TruthParts> parsed = ParseTruthParts(bad);
     ASSERT_FALSE(parsed.ok()) << bad;
     EXPECT_EQ(parsed.status().code(), absl::StatusCode::kInvalidArgument);

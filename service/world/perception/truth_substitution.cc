@@ -68,6 +68,9 @@ std::string TruthParts::ToString() const {
   if (tracked_max_ball_dist > 0.0) {
     names.push_back(absl::StrCat("tracked_max_ball_dist=", tracked_max_ball_dist));
   }
+  if (tracked_min_ball_dist > 0.0) {
+    names.push_back(absl::StrCat("tracked_min_ball_dist=", tracked_min_ball_dist));
+  }
   if (tracked_min_err > 0.0) names.push_back(absl::StrCat("tracked_min_err=", tracked_min_err));
   if (tracked_max_err >= 0.0) names.push_back(absl::StrCat("tracked_max_err=", tracked_max_err));
   return absl::StrJoin(names, ",");
@@ -97,6 +100,8 @@ absl::StatusOr<TruthParts> ParseTruthParts(std::string_view text) {
         parts.tracked_max_count = static_cast<int>(number);
       } else if (key == "tracked_max_ball_dist") {
         parts.tracked_max_ball_dist = number;
+      } else if (key == "tracked_min_ball_dist") {
+        parts.tracked_min_ball_dist = number;
       } else if (key == "tracked_min_err") {
         parts.tracked_min_err = number;
       } else if (key == "tracked_max_err") {
@@ -105,7 +110,8 @@ absl::StatusOr<TruthParts> ParseTruthParts(std::string_view text) {
         return absl::InvalidArgumentError(
             absl::StrCat("truth scope '", key,
                          "': expected tracked_min_count, tracked_max_count, "
-                         "tracked_max_ball_dist, tracked_min_err or tracked_max_err"));
+                         "tracked_max_ball_dist, tracked_min_ball_dist, tracked_min_err or "
+                         "tracked_max_err"));
       }
       continue;
     }
@@ -140,6 +146,10 @@ bool SubstituteTruth(const WorldState& truth, const TruthParts& parts, WorldStat
   auto in_scope = [&parts, &state](const PlayerState& p) {
     if (p.pos_count < parts.tracked_min_count) return false;
     if (parts.tracked_max_count >= 0 && p.pos_count > parts.tracked_max_count) return false;
+    if (parts.tracked_min_ball_dist > 0.0 &&
+        p.pos.Dist(state.ball.pos) < parts.tracked_min_ball_dist) {
+      return false;
+    }
     return parts.tracked_max_ball_dist <= 0.0 ||
            p.pos.Dist(state.ball.pos) <= parts.tracked_max_ball_dist;
   };

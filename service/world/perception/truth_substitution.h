@@ -44,6 +44,8 @@
 //   tracked_max_ball_dist=D  only players within D metres of the
 //              decision's ball (the estimate's, or the true one with
 //              `ball`; default 0: any distance)
+//   tracked_min_ball_dist=D  only players D metres or more from that ball
+//              (default 0: any distance), so near and far can be split
 //   tracked_min_err=D  only players whose estimated place is D metres or
 //              more from the true player he stands for (default 0)
 //   tracked_max_err=D  only players within D metres of him (default: any)
@@ -87,6 +89,7 @@ struct TruthParts {
   int tracked_min_count = 0;
   int tracked_max_count = -1;          // -1: no upper bound
   double tracked_max_ball_dist = 0.0;  // 0: any distance
+  double tracked_min_ball_dist = 0.0;  // 0: any distance
   double tracked_min_err = 0.0;
   double tracked_max_err = -1.0;  // -1: no upper bound
 
