@@ -30,7 +30,7 @@ configMapGenerator:
       - strategies/rules_keeper.textproto
       - strategies/rules_tackle.textproto
       - strategies/rules_tackle_reach.textproto
-      - strategies/rules_tackle_danger06.textproto
+      - strategies/rules_tackle_danger035.textproto
       - strategies/rules_near_chase.textproto
       - strategies/rules_view_contest.textproto
       - strategies/rules_int_angle.textproto

@@ -25,10 +25,12 @@ struct TackleOptions {
   // (0.8 / 0.6 let helios dribble past our defenders in the first
   // matches.)
   double min_probability = 0.7;
-  // Near our goal (ball x below danger_x) accept this (HB: 0.5-0.6).
-  // The shots that beat us came from 12-18 m (x -35..-40) with a defender
-  // within 2 m: there a failed tackle costs little more than the shot.
-  double min_probability_danger = 0.35;
+  // Near our goal (ball x below danger_x) accept this. Session 4 set 0.35
+  // (a failed tackle there seemed to cost little more than the shot);
+  // session 35 measured 0.6 against it over 40 matches a side: -0.85 +-
+  // 0.23 a match against -1.50 +- 0.25, the goals within 40 cycles of a
+  // tackle in our box 41 -> 24 (docs/TEAM.md, "Session 35").
+  double min_probability_danger = 0.6;
   double danger_x = -30.0;
   // Tackle when the opponent reaches the ball this many cycles before us.
   int opponent_lead = 1;
